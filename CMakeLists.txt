@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.25)
+project(limner VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(embree 3 REQUIRED)
+find_package(OpenSubdiv REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(assimp REQUIRED)
+find_package(OpenImageIO REQUIRED)
+find_package(TBB REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(Threads REQUIRED)
+
+# One library per module would be the purist layout; one static library keeps
+# link lines short while folders keep the one-way module boundaries.
+file(GLOB_RECURSE LIMNER_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/src/core/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/scene/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/geometry/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/texture/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/pigment/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/look/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/render/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/io/*.cpp)
+add_library(limner_lib STATIC ${LIMNER_SOURCES})
+target_include_directories(limner_lib PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_compile_definitions(limner_lib PUBLIC LIMNER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_compile_options(limner_lib PRIVATE -Wall -Wextra)
+target_link_libraries(limner_lib PUBLIC
+  embree OpenSubdiv::osdCPU TinyGLTF::TinyGLTF assimp::assimp OpenImageIO::OpenImageIO
+  TBB::tbb Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)
+
+file(GLOB LIMNER_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cpp)
+add_executable(limner ${LIMNER_APP_SOURCES})
+target_link_libraries(limner PRIVATE limner_lib CLI11::CLI11)
+set_target_properties(limner PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+enable_testing()
+file(GLOB_RECURSE LIMNER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*_test.cpp)
+add_executable(limner_tests ${LIMNER_TEST_SOURCES})
+target_link_libraries(limner_tests PRIVATE limner_lib GTest::gtest GTest::gtest_main)
+target_compile_definitions(limner_tests PRIVATE
+  LIMNER_BINARY="$<TARGET_FILE:limner>" LIMNER_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+add_dependencies(limner_tests limner)
+include(GoogleTest)
+gtest_discover_tests(limner_tests DISCOVERY_TIMEOUT 60)
+
+file(GLOB LIMNER_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
+if(LIMNER_BENCH_SOURCES)
+  add_executable(limner_bench ${LIMNER_BENCH_SOURCES})
+  target_link_libraries(limner_bench PRIVATE limner_lib)
+endif()

@@ -1,0 +1,34 @@
+# limner — the two commands a fresh Debian 12 machine needs: `make demo`, `make test`.
+BUILD ?= build
+JOBS ?= $(shell nproc)
+SETUP_STAMP := $(BUILD)/.deps-installed
+
+.PHONY: all setup configure build demo test bench gallery clean
+
+all: build
+
+$(SETUP_STAMP): scripts/install-deps.sh
+	bash scripts/install-deps.sh
+	mkdir -p $(BUILD) && touch $@
+
+setup: $(SETUP_STAMP)
+
+configure: setup
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+
+build: configure
+	cmake --build $(BUILD) -j $(JOBS)
+
+demo: build
+	mkdir -p out
+	./$(BUILD)/limner render -o out/demo.png
+	@echo "demo render written to $(CURDIR)/out/demo.png"
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+bench: build
+	./$(BUILD)/limner_bench
+
+clean:
+	rm -rf $(BUILD) out

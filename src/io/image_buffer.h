@@ -1,0 +1,37 @@
+// An image of named float channels (R, G, B, A first, then AOVs such as N.X,
+// Z, layer0.thickness), row-major, top row first. What the film hands to the writers.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace limner {
+
+class ImageBuffer {
+ public:
+  ImageBuffer() = default;
+  ImageBuffer(int width, int height, std::vector<std::string> channel_names);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  int channel_count() const { return int(channel_names_.size()); }
+  const std::vector<std::string>& channel_names() const { return channel_names_; }
+  // Index of a channel by name, −1 if absent.
+  int channel_index(const std::string& name) const;
+
+  float& at(int x, int y, int channel) { return data_[(size_t(y) * width_ + x) * channel_names_.size() + channel]; }
+  float at(int x, int y, int channel) const {
+    return data_[(size_t(y) * width_ + x) * channel_names_.size() + channel];
+  }
+  float* pixel(int x, int y) { return &data_[(size_t(y) * width_ + x) * channel_names_.size()]; }
+  const float* pixel(int x, int y) const { return &data_[(size_t(y) * width_ + x) * channel_names_.size()]; }
+  const std::vector<float>& data() const { return data_; }
+
+ private:
+  int width_ = 0;
+  int height_ = 0;
+  std::vector<std::string> channel_names_;
+  std::vector<float> data_;
+};
+
+}  // namespace limner

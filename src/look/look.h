@@ -1,0 +1,74 @@
+// The look interface: a look turns a shading point and the light reaching it
+// into a stack of paint layers (DESIGN.md §1). `phong`, `watercolor` and
+// `painterly` implement it; the renderer composites the stack over the paper.
+#pragma once
+
+#include "core/parameters.h"
+#include "look/layer_stack.h"
+#include "look/shading_point.h"
+#include "scene/scene_desc.h"
+
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace limner {
+
+// An AOV a look can write. A scalar is channel `name`; a vector has
+// components name.X/.Y/.Z; a colour name.R/.G/.B; a 2-vector name.U/.V.
+struct AovChannel {
+  enum class Kind { Scalar, Vector, Color, UV };
+  std::string name;
+  Kind kind = Kind::Scalar;
+
+  int components() const;
+  std::vector<std::string> channel_names() const;
+};
+
+struct ShadeResult {
+  LayerStack stack;
+  // The look's AOV values, laid out in the order of aov_channels(), each
+  // channel's components consecutive. Sized by the renderer.
+  std::vector<float> aov;
+};
+
+// One object as the renderer prepared it: its description and the mesh that
+// is actually traced (after subdivision), in object space.
+struct PreparedObject {
+  int index = 0;
+  const ObjectDesc* desc = nullptr;
+  std::shared_ptr<const TriangleMesh> render_mesh;
+};
+
+class Look {
+ public:
+  virtual ~Look() = default;
+  virtual std::string name() const = 0;
+
+  virtual std::vector<AovChannel> aov_channels() const { return {}; }
+
+  // View-independent work for one object (curvature, textures…); called once
+  // per object before any shade() and may run concurrently for different objects.
+  virtual void prepare(const PreparedObject& object) { (void)object; }
+
+  // Must be thread-safe and deterministic.
+  virtual void shade(const ShadingPoint& point, std::span<const LightSample> lights,
+                     ShadeResult& result) const = 0;
+};
+
+// Everything a look factory may need besides its own parameters.
+struct LookContext {
+  const SceneDesc* scene = nullptr;
+};
+
+// Creates the look named `look` from its style parameters; calls
+// params.finish() so unknown keys are reported. An unknown look name is an
+// error at `where` listing the known ones.
+std::unique_ptr<Look> create_look(const std::string& look, const Parameters& params,
+                                  const LookContext& context, const SourceLocation& where);
+
+// The names create_look accepts.
+std::vector<std::string> look_names();
+
+}  // namespace limner

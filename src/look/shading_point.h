@@ -1,0 +1,39 @@
+// What the renderer knows about a visible surface point and the light that
+// reaches it; the input of every look.
+#pragma once
+
+#include "core/color.h"
+#include "core/math.h"
+#include "geometry/triangle_mesh.h"
+
+#include <cstdint>
+
+namespace limner {
+
+struct ShadingPoint {
+  Vec3f P = Vec3f::Zero();         // world position
+  Vec3f N = Vec3f::UnitY();        // world shading normal (interpolated, unit, outward by winding)
+  Vec3f Ng = Vec3f::UnitY();       // world geometric normal (unit, outward by winding)
+  Vec3f V = Vec3f::UnitZ();        // unit direction from P toward the eye
+  Vec3f P_object = Vec3f::Zero();  // object-space position (textures stick to the surface)
+  Vec3f N_object = Vec3f::UnitY(); // object-space shading normal
+  Vec2f uv = Vec2f::Zero();        // the mesh's texture coordinates (zero if it has none)
+  bool front_facing = true;        // V·Ng > 0
+  float distance = 0.0f;           // from the eye to P
+  int object_index = 0;            // index into SceneDesc::objects
+  uint32_t triangle = 0;           // triangle of the render mesh
+  Vec2f barycentric = Vec2f::Zero();  // Embree's (u, v): P = (1−u−v)·p0 + u·p1 + v·p2
+  const TriangleMesh* mesh = nullptr; // the render mesh (after subdivision), object space
+  const Mat4f* object_to_world = nullptr;
+  uint32_t frame = 0;
+};
+
+struct LightSample {
+  Vec3f L = Vec3f::Zero();  // unit direction from P toward the light; zero for ambient light
+  Rgb radiance = Rgb::Zero();  // colour × intensity × falloff (spot cone, 1/d² for point lights)
+  float visibility = 1.0f;  // 1 unoccluded, 0 in shadow (from the renderer's shadow ray)
+  bool ambient = false;
+  int light_index = 0;
+};
+
+}  // namespace limner

@@ -10,7 +10,13 @@ endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 find_package(embree 3 REQUIRED)
-find_package(OpenSubdiv REQUIRED)
+# Debian's OpenSubdivConfig.cmake names static libraries the package does not
+# ship, so the shared library is found directly.
+find_library(OSD_CPU_LIBRARY NAMES osdCPU REQUIRED)
+find_path(OSD_INCLUDE_DIR opensubdiv/version.h REQUIRED)
+add_library(OpenSubdiv::osdCPU SHARED IMPORTED)
+set_target_properties(OpenSubdiv::osdCPU PROPERTIES IMPORTED_LOCATION ${OSD_CPU_LIBRARY}
+  INTERFACE_INCLUDE_DIRECTORIES ${OSD_INCLUDE_DIR})
 find_package(TinyGLTF REQUIRED)
 find_package(assimp REQUIRED)
 find_package(OpenImageIO REQUIRED)

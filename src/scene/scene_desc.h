@@ -28,7 +28,7 @@ struct RenderSettings {
   Rgb background = Rgb(1.0f, 1.0f, 1.0f);  // colour where the camera sees no object (linear)
   float background_alpha = 0.0f;           // A where no object is seen: 0 (transparent) by default
   PixelFilter filter = PixelFilter::Tent;
-  float filter_radius = 1.0f;              // in pixels; box: half-width 0.5 × radius × 2
+  float filter_radius = 1.0f;              // half-width in pixels (box default 0.5, tent 1.0)
 };
 
 enum class CameraType { Perspective, Orthographic };

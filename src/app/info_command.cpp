@@ -1,0 +1,89 @@
+#include "app/commands.h"
+#include "app/scene_arguments.h"
+
+#include "core/color.h"
+
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+namespace limner::app {
+
+namespace {
+
+std::string format_vec3(const Vec3f& v) {
+  std::ostringstream out;
+  out << std::setprecision(4) << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]";
+  return out.str();
+}
+
+const char* light_type_name(LightType type) {
+  switch (type) {
+    case LightType::Directional: return "directional";
+    case LightType::Point: return "point";
+    case LightType::Spot: return "spot";
+    case LightType::Ambient: return "ambient";
+  }
+  return "?";
+}
+
+int run_info(const SceneArguments& arguments) {
+  const SceneDesc scene = load_scene(arguments);
+  std::ostream& out = std::cout;
+  const RenderSettings& render = scene.render;
+  out << "scene: " << scene.source << "\n";
+  out << "render: " << render.width << "x" << render.height << ", " << render.spp << " spp, seed " << render.seed
+      << ", paper " << format_hex_color(render.paper) << ", filter "
+      << (render.filter == PixelFilter::Box ? "box" : "tent") << " radius " << render.filter_radius << "\n";
+  const CameraDesc& camera = scene.camera;
+  out << "camera: " << (camera.type == CameraType::Perspective ? "perspective" : "orthographic");
+  if (!camera.name.empty()) out << " '" << camera.name << "'";
+  if (camera.type == CameraType::Perspective)
+    out << ", fov " << camera.fov_degrees << " deg (vertical)";
+  else
+    out << ", height " << camera.ortho_height;
+  if (camera.aspect_ratio) out << ", aspect " << *camera.aspect_ratio;
+  const Mat4f to_world = camera.to_world();
+  out << ", position " << format_vec3(to_world.block<3, 1>(0, 3)) << ", looking "
+      << format_vec3(-to_world.block<3, 1>(0, 2)) << "\n";
+  out << "lights: " << scene.lights.size() << "\n";
+  for (const LightDesc& light : scene.lights) {
+    out << "  " << light_type_name(light.type);
+    if (!light.name.empty()) out << " '" << light.name << "'";
+    out << ", colour " << format_hex_color(light.color) << ", intensity " << light.intensity;
+    if (light.type == LightType::Directional || light.type == LightType::Spot) out << ", direction " << format_vec3(light.direction);
+    if (light.type == LightType::Point || light.type == LightType::Spot) out << ", position " << format_vec3(light.position);
+    if (light.type == LightType::Spot) out << ", cone " << light.inner_cone_degrees << "-" << light.outer_cone_degrees << " deg";
+    out << "\n";
+  }
+  size_t total_triangles = 0;
+  out << "objects: " << scene.objects.size() << "\n";
+  for (size_t i = 0; i < scene.objects.size(); ++i) {
+    const ObjectDesc& object = scene.objects[i];
+    total_triangles += object.mesh->triangle_count();
+    const StyleDesc* style = scene.find_style(object.style);
+    out << "  " << i << " '" << object.name << "': " << object.mesh->triangle_count() << " triangles, "
+        << object.mesh->vertex_count() << " vertices (" << object.mesh_source << ")"
+        << (object.mesh->has_uvs() ? ", uv" : "") << ", look " << (style ? style->look : std::string("phong"));
+    if (style) out << " (style '" << style->name << "')";
+    if (object.subdivision > 0) out << ", subdivision " << object.subdivision;
+    out << ", at " << format_vec3(object.transform.block<3, 1>(0, 3)) << "\n";
+  }
+  out << "total: " << total_triangles << " triangles before subdivision\n";
+  out << "styles: " << scene.styles.size() << "\n";
+  for (const StyleDesc& style : scene.styles) out << "  '" << style.name << "': look " << style.look << "\n";
+  return 0;
+}
+
+}  // namespace
+
+std::function<int()> add_info_command(CLI::App& app) {
+  auto arguments = std::make_shared<SceneArguments>();
+  CLI::App* command = app.add_subcommand("info", "Print what a scene loads: objects with triangle counts, camera, lights, styles.");
+  add_scene_arguments(*command, *arguments);
+  command->footer("Examples:\n  limner info scene.json\n  limner info model.gltf\n  limner info   (the built-in demo)");
+  return [arguments] { return run_info(*arguments); };
+}
+
+}  // namespace limner::app

@@ -1,0 +1,41 @@
+// limner: paints 3D scenes as watercolors (Lum & Ma 2001) and oil paintings (Pal 2004).
+#include "app/commands.h"
+
+#include <iostream>
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "limner paints 3D scenes: watercolor washes of Kubelka-Munk pigment layers (Lum & Ma 2001),\n"
+      "oil/impressionist brush-stroke layers (Pal 2004), and Phong shading for reference.\n"};
+  app.name("limner");
+  app.require_subcommand(1);
+  app.footer(
+      "Examples:\n"
+      "  limner render                          render the built-in demo scene to demo.png\n"
+      "  limner render scene.json -o shot.exr --aov N,Z\n"
+      "  limner render model.gltf --size 1920x1080 --spp 16\n"
+      "  limner info scene.json\n"
+      "Run 'limner COMMAND --help' for a command's options. Scene format: docs/scene-format.md");
+  std::vector<std::pair<CLI::App*, std::function<int()>>> commands;
+  auto render_run = limner::app::add_render_command(app);
+  auto info_run = limner::app::add_info_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;  // usage errors are bad input
+  }
+  try {
+    if (app.got_subcommand("render")) return render_run();
+    if (app.got_subcommand("info")) return info_run();
+  } catch (const std::exception& error) {
+    return limner::app::report_failure(error);
+  }
+  return 2;
+}

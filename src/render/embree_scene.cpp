@@ -1,0 +1,135 @@
+#include "render/embree_scene.h"
+
+#include "core/error.h"
+
+#include <cstring>
+#include <limits>
+#include <string>
+
+namespace limner {
+
+// Embree calls this from C code, so it must not throw: the message is kept
+// and check() raises it on our side.
+void EmbreeDevice::on_error(void* device, RTCError code, const char* message) {
+  if (code == RTC_ERROR_NONE) return;
+  auto* self = static_cast<EmbreeDevice*>(device);
+  std::lock_guard lock(self->error_mutex_);
+  if (self->error_.empty())
+    self->error_ = "Embree error " + std::to_string(int(code)) + ": " + (message ? message : "");
+}
+
+void EmbreeDevice::check() const {
+  std::lock_guard lock(error_mutex_);
+  if (!error_.empty()) {
+    const std::string message = error_;
+    error_.clear();
+    throw_render_error(message);
+  }
+}
+
+EmbreeDevice::EmbreeDevice() {
+  device_ = rtcNewDevice(nullptr);
+  if (!device_) throw_render_error("cannot create an Embree device (error " + std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
+  rtcSetDeviceErrorFunction(device_, on_error, this);
+}
+
+EmbreeDevice::~EmbreeDevice() {
+  if (device_) rtcReleaseDevice(device_);
+}
+
+EmbreeScene::EmbreeScene(std::shared_ptr<EmbreeDevice> device) : device_(std::move(device)) {
+  top_ = rtcNewScene(device_->get());
+}
+
+EmbreeScene::~EmbreeScene() {
+  for (RTCScene scene : mesh_scenes_) rtcReleaseScene(scene);
+  if (top_) rtcReleaseScene(top_);
+}
+
+unsigned EmbreeScene::add_mesh(const TriangleMesh& mesh) {
+  RTCScene scene = rtcNewScene(device_->get());
+  rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
+  RTCGeometry geometry = rtcNewGeometry(device_->get(), RTC_GEOMETRY_TYPE_TRIANGLE);
+  // New (Embree-owned) buffers are padded as Embree's SIMD loads require.
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                               3 * sizeof(float), mesh.positions.size()));
+  for (size_t i = 0; i < mesh.positions.size(); ++i) std::memcpy(vertices + 3 * i, mesh.positions[i].data(), 3 * sizeof(float));
+  auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                                 3 * sizeof(unsigned), mesh.triangles.size()));
+  for (size_t i = 0; i < mesh.triangles.size(); ++i)
+    for (int k = 0; k < 3; ++k) indices[3 * i + k] = unsigned(mesh.triangles[i][k]);
+  rtcCommitGeometry(geometry);
+  rtcAttachGeometry(scene, geometry);
+  rtcReleaseGeometry(geometry);
+  rtcCommitScene(scene);
+  mesh_scenes_.push_back(scene);
+  device_->check();
+  return unsigned(mesh_scenes_.size() - 1);
+}
+
+unsigned EmbreeScene::add_instance(unsigned mesh_id, const Mat4f& object_to_world) {
+  RTCGeometry instance = rtcNewGeometry(device_->get(), RTC_GEOMETRY_TYPE_INSTANCE);
+  rtcSetGeometryInstancedScene(instance, mesh_scenes_.at(mesh_id));
+  rtcSetGeometryTransform(instance, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, object_to_world.data());
+  rtcCommitGeometry(instance);
+  const unsigned id = instance_count_++;
+  rtcAttachGeometryByID(top_, instance, id);
+  rtcReleaseGeometry(instance);
+  return id;
+}
+
+void EmbreeScene::commit() {
+  rtcCommitScene(top_);
+  device_->check();
+}
+
+RayHit EmbreeScene::intersect(const Vec3f& origin, const Vec3f& direction, float t_near, float t_far) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit query;
+  query.ray.org_x = origin.x();
+  query.ray.org_y = origin.y();
+  query.ray.org_z = origin.z();
+  query.ray.dir_x = direction.x();
+  query.ray.dir_y = direction.y();
+  query.ray.dir_z = direction.z();
+  query.ray.tnear = t_near;
+  query.ray.tfar = t_far;
+  query.ray.time = 0.0f;
+  query.ray.mask = 0xffffffffu;
+  query.ray.id = 0;
+  query.ray.flags = 0;
+  query.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  query.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(top_, &context, &query);
+  RayHit result;
+  if (query.hit.geomID == RTC_INVALID_GEOMETRY_ID) return result;
+  result.hit = true;
+  result.t = query.ray.tfar;
+  result.instance = query.hit.instID[0];
+  result.triangle = query.hit.primID;
+  result.barycentric = Vec2f(query.hit.u, query.hit.v);
+  return result;
+}
+
+bool EmbreeScene::occluded(const Vec3f& origin, const Vec3f& direction, float t_near, float t_far) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRay ray;
+  ray.org_x = origin.x();
+  ray.org_y = origin.y();
+  ray.org_z = origin.z();
+  ray.dir_x = direction.x();
+  ray.dir_y = direction.y();
+  ray.dir_z = direction.z();
+  ray.tnear = t_near;
+  ray.tfar = t_far;
+  ray.time = 0.0f;
+  ray.mask = 0xffffffffu;
+  ray.id = 0;
+  ray.flags = 0;
+  rtcOccluded1(top_, &context, &ray);
+  return ray.tfar < 0.0f;
+}
+
+}  // namespace limner

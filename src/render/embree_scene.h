@@ -1,0 +1,66 @@
+// RAII wrappers around Embree 3's device and scenes, in the manner of Embree's
+// tutorials: one error callback registered when the device is made; one scene
+// per distinct mesh, instanced once per object into the top-level scene.
+#pragma once
+
+#include "core/math.h"
+#include "geometry/triangle_mesh.h"
+
+#include <embree3/rtcore.h>
+
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace limner {
+
+class EmbreeDevice {
+ public:
+  EmbreeDevice();
+  ~EmbreeDevice();
+  EmbreeDevice(const EmbreeDevice&) = delete;
+  EmbreeDevice& operator=(const EmbreeDevice&) = delete;
+  RTCDevice get() const { return device_; }
+  // Throws a RenderFailure for the first error Embree reported since the last check.
+  void check() const;
+
+ private:
+  static void on_error(void* device, RTCError code, const char* message);
+  RTCDevice device_ = nullptr;
+  mutable std::mutex error_mutex_;
+  mutable std::string error_;
+};
+
+struct RayHit {
+  bool hit = false;
+  float t = 0.0f;
+  unsigned instance = 0;   // object index
+  unsigned triangle = 0;
+  Vec2f barycentric = Vec2f::Zero();
+};
+
+class EmbreeScene {
+ public:
+  explicit EmbreeScene(std::shared_ptr<EmbreeDevice> device);
+  ~EmbreeScene();
+  EmbreeScene(const EmbreeScene&) = delete;
+  EmbreeScene& operator=(const EmbreeScene&) = delete;
+
+  // Adds a mesh (object space) and returns its id for add_instance.
+  unsigned add_mesh(const TriangleMesh& mesh);
+  // Instances mesh `mesh_id` with `object_to_world`; instance ids are 0, 1, 2… in call order.
+  unsigned add_instance(unsigned mesh_id, const Mat4f& object_to_world);
+  void commit();
+
+  RayHit intersect(const Vec3f& origin, const Vec3f& direction, float t_near, float t_far) const;
+  bool occluded(const Vec3f& origin, const Vec3f& direction, float t_near, float t_far) const;
+
+ private:
+  std::shared_ptr<EmbreeDevice> device_;
+  RTCScene top_ = nullptr;
+  std::vector<RTCScene> mesh_scenes_;
+  unsigned instance_count_ = 0;
+};
+
+}  // namespace limner

@@ -1,0 +1,118 @@
+#include "render/render_scene.h"
+
+#include "geometry/loop_subdivision.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+
+namespace limner {
+
+const Look* RenderScene::look_for(const ObjectDesc& object, const RenderSceneOptions& options) {
+  const StyleDesc* style = object.style.empty() ? nullptr : scene_.find_style(object.style);
+  if (!object.style.empty() && !style) throw_input_error(object.where, "unknown style '" + object.style + "'");
+  std::string key;
+  std::string look_name;
+  const Parameters* params = nullptr;
+  if (!options.look_override.empty() && (!style || style->look != options.look_override)) {
+    key = "--look " + options.look_override;
+    look_name = options.look_override;
+  } else if (style) {
+    key = "style " + style->name;
+    look_name = style->look;
+    params = &style->params;
+  } else {
+    key = "default phong";
+    look_name = "phong";
+  }
+  auto found = looks_by_style_.find(key);
+  if (found == looks_by_style_.end()) {
+    LookContext context{&scene_};
+    std::unique_ptr<Look> look;
+    if (params) {
+      look = create_look(look_name, *params, context, params->location());
+    } else {
+      // Default parameters: an empty object that reports nothing.
+      auto empty = JsonDocument::from_json(Json::object(), key);
+      look = create_look(look_name, Parameters(empty, JsonPointer()), context, SourceLocation{key});
+    }
+    found = looks_by_style_.emplace(key, std::move(look)).first;
+    look_order_.push_back(found->second.get());
+  }
+  return found->second.get();
+}
+
+RenderScene::RenderScene(const SceneDesc& scene, const RenderSceneOptions& options)
+    : scene_(scene), camera_(scene.camera, scene.render.width, scene.render.height) {
+  // Every style is turned into a look even if unused, so its typos are reported.
+  for (const StyleDesc& style : scene.styles) {
+    if (looks_by_style_.count("style " + style.name)) continue;
+    LookContext context{&scene_};
+    looks_by_style_.emplace("style " + style.name, create_look(style.look, style.params, context, style.params.location()));
+  }
+
+  objects_.resize(scene.objects.size());
+  for (size_t i = 0; i < scene.objects.size(); ++i) {
+    const ObjectDesc& object = scene.objects[i];
+    RenderObject& target = objects_[i];
+    target.prepared.index = int(i);
+    target.prepared.desc = &object;
+    target.object_to_world = object.transform;
+    target.normal_to_world = object.transform.topLeftCorner<3, 3>().inverse().transpose();
+    const Look* look = look_for(object, options);
+    target.look = look;
+    if (std::find(look_order_.begin(), look_order_.end(), look) == look_order_.end()) look_order_.push_back(look);
+  }
+
+  // Subdivide each distinct (mesh, level) once.
+  std::map<std::pair<const TriangleMesh*, int>, std::shared_ptr<const TriangleMesh>> render_meshes;
+  for (size_t i = 0; i < scene.objects.size(); ++i) {
+    const ObjectDesc& object = scene.objects[i];
+    render_meshes[{object.mesh.get(), object.subdivision}] = nullptr;
+  }
+  std::vector<std::pair<const TriangleMesh*, int>> keys;
+  for (auto& entry : render_meshes) keys.push_back(entry.first);
+  std::vector<std::shared_ptr<const TriangleMesh>> made(keys.size());
+  std::map<const TriangleMesh*, std::shared_ptr<const TriangleMesh>> originals;
+  for (const ObjectDesc& object : scene.objects) originals[object.mesh.get()] = object.mesh;
+  tbb::parallel_for(size_t(0), keys.size(), [&](size_t k) {
+    const auto& [mesh, level] = keys[k];
+    made[k] = level == 0 ? originals[mesh] : std::make_shared<const TriangleMesh>(loop_subdivide(*mesh, level));
+  });
+  for (size_t k = 0; k < keys.size(); ++k) render_meshes[keys[k]] = made[k];
+
+  device_ = std::make_shared<EmbreeDevice>();
+  embree_ = std::make_unique<EmbreeScene>(device_);
+  std::map<const TriangleMesh*, unsigned> mesh_ids;
+  Vec3f lower = Vec3f::Constant(std::numeric_limits<float>::infinity()), upper = -lower;
+  for (RenderObject& target : objects_) {
+    const ObjectDesc& object = *target.prepared.desc;
+    target.prepared.render_mesh = render_meshes[{object.mesh.get(), object.subdivision}];
+    const TriangleMesh* mesh = target.prepared.render_mesh.get();
+    auto id = mesh_ids.find(mesh);
+    if (id == mesh_ids.end()) id = mesh_ids.emplace(mesh, embree_->add_mesh(*mesh)).first;
+    embree_->add_instance(id->second, target.object_to_world);
+    Vec3f mesh_lower, mesh_upper;
+    mesh->bounds(mesh_lower, mesh_upper);
+    for (int corner = 0; corner < 8; ++corner) {
+      const Vec3f p((corner & 1) ? mesh_upper.x() : mesh_lower.x(), (corner & 2) ? mesh_upper.y() : mesh_lower.y(),
+                    (corner & 4) ? mesh_upper.z() : mesh_lower.z());
+      const Vec3f world = transform_point(target.object_to_world, p);
+      lower = lower.cwiseMin(world);
+      upper = upper.cwiseMax(world);
+    }
+  }
+  embree_->commit();
+  if (!objects_.empty()) scene_scale_ = std::max(1e-6f, 0.5f * (upper - lower).norm());
+
+  // View-independent preparation per object (the watercolor look's curvature and textures).
+  std::vector<Look*> mutable_looks;
+  for (auto& entry : looks_by_style_) mutable_looks.push_back(entry.second.get());
+  tbb::parallel_for(size_t(0), objects_.size(), [&](size_t i) {
+    const Look* look = objects_[i].look;
+    for (Look* candidate : mutable_looks)
+      if (candidate == look) candidate->prepare(objects_[i].prepared);
+  });
+}
+
+}  // namespace limner

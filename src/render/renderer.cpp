@@ -1,0 +1,315 @@
+#include "render/renderer.h"
+
+#include "core/json_document.h"
+#include "render/light_sampling.h"
+#include "render/pixel_sampler.h"
+
+#include <tbb/blocked_range2d.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <atomic>
+#include <chrono>
+#include <limits>
+#include <map>
+
+namespace limner {
+
+namespace {
+
+enum class BuiltinAov { N, P, Z, uv, objectid };
+
+struct BuiltinAovInfo {
+  const char* name;
+  AovChannel::Kind kind;
+  BuiltinAov which;
+};
+
+constexpr BuiltinAovInfo kBuiltinAovs[] = {
+    {"N", AovChannel::Kind::Vector, BuiltinAov::N},   {"P", AovChannel::Kind::Vector, BuiltinAov::P},
+    {"Z", AovChannel::Kind::Scalar, BuiltinAov::Z},   {"uv", AovChannel::Kind::UV, BuiltinAov::uv},
+    {"objectid", AovChannel::Kind::Scalar, BuiltinAov::objectid},
+};
+
+// Where one requested AOV's values come from and which film channels they fill.
+struct AovRoute {
+  bool builtin = false;
+  BuiltinAov which = BuiltinAov::N;
+  const Look* look = nullptr;  // for a look's AOV
+  int source_offset = 0;       // into ShadeResult::aov
+  int components = 1;
+  int first_channel = 0;       // film channel of the first component
+};
+
+struct FilmLayout {
+  std::vector<std::string> channel_names;
+  std::vector<AovRoute> routes;
+  std::map<const Look*, int> look_aov_sizes;
+};
+
+FilmLayout make_film_layout(const RenderScene& scene, const std::vector<std::string>& aovs) {
+  FilmLayout layout;
+  layout.channel_names = {"R", "G", "B", "A"};
+  for (const Look* look : scene.looks()) {
+    int size = 0;
+    for (const AovChannel& channel : look->aov_channels()) size += channel.components();
+    layout.look_aov_sizes[look] = size;
+  }
+  for (const std::string& name : aovs) {
+    bool found = false;
+    for (const BuiltinAovInfo& info : kBuiltinAovs) {
+      if (name != info.name) continue;
+      AovChannel channel{info.name, info.kind};
+      AovRoute route;
+      route.builtin = true;
+      route.which = info.which;
+      route.components = channel.components();
+      route.first_channel = int(layout.channel_names.size());
+      for (const std::string& channel_name : channel.channel_names()) layout.channel_names.push_back(channel_name);
+      layout.routes.push_back(route);
+      found = true;
+    }
+    if (found) continue;
+    // A look's AOV: one film channel set shared by every look that provides it.
+    const int first_channel = int(layout.channel_names.size());
+    int components = 0;
+    for (const Look* look : scene.looks()) {
+      int offset = 0;
+      for (const AovChannel& channel : look->aov_channels()) {
+        if (channel.name == name) {
+          AovRoute route;
+          route.look = look;
+          route.source_offset = offset;
+          route.components = channel.components();
+          route.first_channel = first_channel;
+          layout.routes.push_back(route);
+          if (components == 0) {
+            components = channel.components();
+            for (const std::string& channel_name : channel.channel_names()) layout.channel_names.push_back(channel_name);
+          }
+          break;
+        }
+        offset += channel.components();
+      }
+    }
+  }
+  return layout;
+}
+
+struct PixelAccumulator {
+  std::vector<float> sums;
+  int hits = 0;
+  float first_object = 0.0f;
+};
+
+}  // namespace
+
+std::vector<AovChannel> builtin_aov_channels() {
+  std::vector<AovChannel> channels;
+  for (const BuiltinAovInfo& info : kBuiltinAovs) channels.push_back({info.name, info.kind});
+  return channels;
+}
+
+std::vector<std::string> available_aov_names(const RenderScene& scene) {
+  std::vector<std::string> names;
+  for (const BuiltinAovInfo& info : kBuiltinAovs) names.push_back(info.name);
+  for (const Look* look : scene.looks())
+    for (const AovChannel& channel : look->aov_channels())
+      if (std::find(names.begin(), names.end(), channel.name) == names.end()) names.push_back(channel.name);
+  return names;
+}
+
+void check_aov_names(const RenderScene& scene, const std::vector<std::string>& names, const SourceLocation& where) {
+  const std::vector<std::string> available = available_aov_names(scene);
+  for (const std::string& name : names) {
+    if (std::find(available.begin(), available.end(), name) != available.end()) continue;
+    std::string message = "unknown AOV '" + name + "'";
+    const std::string suggestion = closest_match(name, available);
+    if (!suggestion.empty()) message += " — did you mean '" + suggestion + "'?";
+    message += " (available:";
+    for (const std::string& candidate : available) message += " " + candidate;
+    throw_input_error(where, message + ")");
+  }
+}
+
+namespace {
+
+// Fills `point` from a ray hit; returns the geometric normal turned toward the viewer.
+Vec3f make_shading_point(const RenderScene& scene, const Ray& ray, const RayHit& hit, uint32_t frame,
+                         ShadingPoint& point) {
+  const RenderObject& object = scene.objects()[hit.instance];
+  const TriangleMesh& mesh = *object.prepared.render_mesh;
+  const Vec3i& triangle = mesh.triangles[hit.triangle];
+  const float u = hit.barycentric.x(), v = hit.barycentric.y(), w = 1.0f - u - v;
+  const Vec3f& p0 = mesh.positions[triangle[0]];
+  const Vec3f& p1 = mesh.positions[triangle[1]];
+  const Vec3f& p2 = mesh.positions[triangle[2]];
+  point.P_object = w * p0 + u * p1 + v * p2;
+  const Vec3f Ng_object = (p1 - p0).cross(p2 - p0);
+  Vec3f N_object = mesh.has_normals()
+                       ? Vec3f(w * mesh.normals[triangle[0]] + u * mesh.normals[triangle[1]] + v * mesh.normals[triangle[2]])
+                       : Ng_object;
+  if (!(N_object.squaredNorm() > 0.0f)) N_object = Ng_object;
+  point.N_object = N_object.normalized();
+  point.uv = mesh.has_uvs() ? Vec2f(w * mesh.uvs[triangle[0]] + u * mesh.uvs[triangle[1]] + v * mesh.uvs[triangle[2]])
+                            : Vec2f::Zero();
+  point.P = ray.origin + hit.t * ray.direction;
+  point.Ng = (object.normal_to_world * Ng_object).normalized();
+  point.N = (object.normal_to_world * point.N_object).normalized();
+  point.V = -ray.direction;
+  point.front_facing = point.Ng.dot(point.V) > 0.0f;
+  point.distance = (point.P - scene.camera().eye()).norm();
+  point.object_index = int(hit.instance);
+  point.triangle = hit.triangle;
+  point.barycentric = hit.barycentric;
+  point.mesh = &mesh;
+  point.object_to_world = &object.object_to_world;
+  point.frame = frame;
+  return point.front_facing ? point.Ng : Vec3f(-point.Ng);
+}
+
+// Just the geometric normal turned toward the viewer (the baseline needs no more).
+Vec3f geometric_normal_facing(const RenderScene& scene, const Ray& ray, const RayHit& hit) {
+  const RenderObject& object = scene.objects()[hit.instance];
+  const TriangleMesh& mesh = *object.prepared.render_mesh;
+  const Vec3i& triangle = mesh.triangles[hit.triangle];
+  const Vec3f& p0 = mesh.positions[triangle[0]];
+  const Vec3f Ng = (object.normal_to_world * (mesh.positions[triangle[1]] - p0).cross(mesh.positions[triangle[2]] - p0)).normalized();
+  return Ng.dot(ray.direction) < 0.0f ? Ng : Vec3f(-Ng);
+}
+
+template <typename TileFunction>
+void for_each_tile(const RenderScene& scene, const RenderOptions& options, TileFunction&& tile_function) {
+  const int width = scene.desc().render.width, height = scene.desc().render.height;
+  const int tile = std::max(1, options.tile_size);
+  const int tiles_x = (width + tile - 1) / tile, tiles_y = (height + tile - 1) / tile;
+  auto run = [&] {
+    tbb::parallel_for(tbb::blocked_range2d<int>(0, tiles_y, 1, 0, tiles_x, 1), [&](const tbb::blocked_range2d<int>& r) {
+      for (int ty = r.rows().begin(); ty < r.rows().end(); ++ty)
+        for (int tx = r.cols().begin(); tx < r.cols().end(); ++tx) {
+          const int x0 = tx * tile, y0 = ty * tile;
+          const int x1 = std::min(width, x0 + tile), y1 = std::min(height, y0 + tile);
+          tile_function(x0, y0, x1, y1);
+          if (options.on_progress) options.on_progress(int64_t(x1 - x0) * (y1 - y0));
+        }
+    });
+  };
+  if (options.threads > 0) {
+    tbb::task_arena arena(options.threads);
+    arena.execute(run);
+  } else {
+    run();
+  }
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+ImageBuffer render_image(const RenderScene& scene, const RenderOptions& options, RenderStats* stats) {
+  const auto start = std::chrono::steady_clock::now();
+  const RenderSettings& settings = scene.desc().render;
+  const FilmLayout layout = make_film_layout(scene, options.aovs);
+  ImageBuffer film(settings.width, settings.height, layout.channel_names);
+  const PixelSampler sampler(settings.spp, settings.seed, options.frame, settings.filter, settings.filter_radius);
+  std::atomic<uint64_t> camera_rays{0}, shadow_rays{0};
+  const int channel_count = film.channel_count();
+
+  for_each_tile(scene, options, [&](int x0, int y0, int x1, int y1) {
+    ShadingPoint point;
+    ShadeResult result;
+    std::vector<LightSample> lights;
+    PixelAccumulator pixel;
+    uint64_t tile_shadow_rays = 0;
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x) {
+        pixel.sums.assign(channel_count, 0.0f);
+        pixel.hits = 0;
+        pixel.first_object = 0.0f;
+        for (int s = 0; s < settings.spp; ++s) {
+          const Vec2f offset = sampler.offset(x, y, s);
+          const Ray ray = scene.camera().generate_ray(float(x) + 0.5f + offset.x(), float(y) + 0.5f + offset.y());
+          const RayHit hit = scene.embree().intersect(ray.origin, ray.direction, 0.0f, std::numeric_limits<float>::infinity());
+          if (!hit.hit) continue;
+          const Vec3f Ng_facing = make_shading_point(scene, ray, hit, options.frame, point);
+          tile_shadow_rays += sample_lights(scene, point.P, Ng_facing, lights);
+          const Look& look = *scene.objects()[hit.instance].look;
+          result.aov.assign(layout.look_aov_sizes.at(&look), 0.0f);
+          look.shade(point, lights, result);
+          const float coverage = clamp01(result.stack.coverage);
+          const Rgb color = composite(result.stack, settings.paper);
+          for (int c = 0; c < 3; ++c) pixel.sums[c] += color[c] * coverage;
+          pixel.sums[3] += coverage;
+          if (pixel.hits == 0) pixel.first_object = float(hit.instance + 1);
+          ++pixel.hits;
+          for (const AovRoute& route : layout.routes) {
+            float* target = &pixel.sums[route.first_channel];
+            if (!route.builtin) {
+              if (route.look != &look) continue;
+              for (int k = 0; k < route.components; ++k) target[k] += result.aov[route.source_offset + k];
+              continue;
+            }
+            switch (route.which) {
+              case BuiltinAov::N: for (int k = 0; k < 3; ++k) target[k] += point.N[k]; break;
+              case BuiltinAov::P: for (int k = 0; k < 3; ++k) target[k] += point.P[k]; break;
+              case BuiltinAov::Z: target[0] += point.distance; break;
+              case BuiltinAov::uv: target[0] += point.uv.x(); target[1] += point.uv.y(); break;
+              case BuiltinAov::objectid: break;
+            }
+          }
+        }
+        // Colour and coverage average over all samples (filter weights are 1);
+        // AOVs average over the samples that hit, so edges keep real values.
+        float* out = film.pixel(x, y);
+        for (int c = 0; c < 4; ++c) out[c] = pixel.sums[c] / float(settings.spp);
+        const float hit_weight = pixel.hits > 0 ? 1.0f / float(pixel.hits) : 0.0f;
+        for (int c = 4; c < channel_count; ++c) out[c] = pixel.sums[c] * hit_weight;
+        for (const AovRoute& route : layout.routes)
+          if (route.builtin && route.which == BuiltinAov::objectid) out[route.first_channel] = pixel.first_object;
+      }
+    camera_rays += uint64_t(x1 - x0) * uint64_t(y1 - y0) * uint64_t(settings.spp);
+    shadow_rays += tile_shadow_rays;
+  });
+
+  if (stats) {
+    stats->seconds = seconds_since(start);
+    stats->camera_rays = camera_rays;
+    stats->shadow_rays = shadow_rays;
+  }
+  return film;
+}
+
+uint64_t trace_visibility_only(const RenderScene& scene, const RenderOptions& options, RenderStats* stats) {
+  const auto start = std::chrono::steady_clock::now();
+  const RenderSettings& settings = scene.desc().render;
+  const PixelSampler sampler(settings.spp, settings.seed, options.frame, settings.filter, settings.filter_radius);
+  std::atomic<uint64_t> hits{0}, shadow_rays{0};
+  for_each_tile(scene, options, [&](int x0, int y0, int x1, int y1) {
+    std::vector<LightSample> lights;
+    uint64_t tile_hits = 0, tile_shadow_rays = 0;
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x)
+        for (int s = 0; s < settings.spp; ++s) {
+          const Vec2f offset = sampler.offset(x, y, s);
+          const Ray ray = scene.camera().generate_ray(float(x) + 0.5f + offset.x(), float(y) + 0.5f + offset.y());
+          const RayHit hit = scene.embree().intersect(ray.origin, ray.direction, 0.0f, std::numeric_limits<float>::infinity());
+          if (!hit.hit) continue;
+          ++tile_hits;
+          // The same point and normal as the renderer, so the shadow rays are identical.
+          const Vec3f P = ray.origin + hit.t * ray.direction;
+          tile_shadow_rays += sample_lights(scene, P, geometric_normal_facing(scene, ray, hit), lights);
+        }
+    hits += tile_hits;
+    shadow_rays += tile_shadow_rays;
+  });
+  if (stats) {
+    stats->seconds = seconds_since(start);
+    stats->camera_rays = uint64_t(settings.width) * settings.height * settings.spp;
+    stats->shadow_rays = shadow_rays;
+  }
+  return hits;
+}
+
+}  // namespace limner

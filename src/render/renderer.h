@@ -1,0 +1,46 @@
+// The tile renderer: camera rays per pixel sample, shading by each object's
+// look, compositing over the paper, and AOVs, accumulated into a film of
+// named channels. Tiles run in parallel with TBB; every pixel depends only on
+// its own samples, so the bytes are the same for any thread count.
+#pragma once
+
+#include "io/image_buffer.h"
+#include "render/render_scene.h"
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace limner {
+
+struct RenderOptions {
+  int threads = 0;       // 0 = all cores
+  uint32_t frame = 0;    // seeds the samples together with render.seed
+  std::vector<std::string> aovs;  // AOV names asked for (N, P, Z, uv, objectid, or a look's)
+  // Called from worker threads with the number of pixels finished since the last call.
+  std::function<void(int64_t pixels)> on_progress;
+  int tile_size = 32;
+};
+
+struct RenderStats {
+  double seconds = 0.0;
+  uint64_t camera_rays = 0;
+  uint64_t shadow_rays = 0;
+};
+
+// The AOVs the renderer itself provides.
+std::vector<AovChannel> builtin_aov_channels();
+// Every AOV name the scene can give (built-in and its looks'), for --help and errors.
+std::vector<std::string> available_aov_names(const RenderScene& scene);
+// Throws BadInput (at `where`) for an AOV name neither the renderer nor any look provides.
+void check_aov_names(const RenderScene& scene, const std::vector<std::string>& names, const SourceLocation& where);
+
+// Channels: R, G, B, A (linear, premultiplied by coverage), then the AOVs asked for.
+ImageBuffer render_image(const RenderScene& scene, const RenderOptions& options, RenderStats* stats = nullptr);
+
+// The benchmark's baseline: exactly the camera and shadow rays render_image
+// traces, and nothing else (no shading, no film). Returns the number of hits.
+uint64_t trace_visibility_only(const RenderScene& scene, const RenderOptions& options, RenderStats* stats = nullptr);
+
+}  // namespace limner

@@ -1,0 +1,337 @@
+#include "scene/scene_loader.h"
+
+#include "scene/builtin_meshes.h"
+#include "scene/importer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace limner {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+bool is_gltf(const fs::path& file) {
+  std::string extension = file.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
+  return extension == ".gltf" || extension == ".glb";
+}
+
+bool is_json(const fs::path& file) {
+  std::string extension = file.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
+  return extension == ".json";
+}
+
+Mat4f rotation_xyz_degrees(const Vec3f& degrees_xyz) {
+  // Blender's "XYZ Euler": rotate about X first, then Y, then Z.
+  const Eigen::AngleAxisf rx(radians(degrees_xyz.x()), Vec3f::UnitX());
+  const Eigen::AngleAxisf ry(radians(degrees_xyz.y()), Vec3f::UnitY());
+  const Eigen::AngleAxisf rz(radians(degrees_xyz.z()), Vec3f::UnitZ());
+  Mat4f m = Mat4f::Identity();
+  m.topLeftCorner<3, 3>() = (rz * ry * rx).toRotationMatrix();
+  return m;
+}
+
+Mat4f read_transform(const Parameters& object) {
+  if (!object.has("transform")) return Mat4f::Identity();
+  const Json& value = object.get_json("transform");
+  const SourceLocation where = object.location("transform");
+  if (value.is_array()) {
+    // A 4×4 matrix written as four rows.
+    Mat4f m;
+    bool well_formed = value.size() == 4;
+    for (int row = 0; well_formed && row < 4; ++row) {
+      const Json& row_value = value[row];
+      well_formed = row_value.is_array() && row_value.size() == 4;
+      for (int column = 0; well_formed && column < 4; ++column) {
+        well_formed = row_value[column].is_number();
+        if (well_formed) m(row, column) = row_value[column].get<float>();
+      }
+    }
+    if (!well_formed) throw_input_error(where, "transform must be an object {translate, rotate, scale} or a 4×4 matrix given as 4 rows of 4 numbers");
+    if (!m.allFinite() || std::abs(m.topLeftCorner<3, 3>().determinant()) < 1e-12f)
+      throw_input_error(where, "transform matrix is singular or not finite");
+    return m;
+  }
+  const Parameters transform = object.child("transform");
+  const Vec3f translate = transform.get_vec3("translate", Vec3f::Zero());
+  const Vec3f rotate = transform.get_vec3("rotate", Vec3f::Zero());
+  Vec3f scale = Vec3f::Ones();
+  if (transform.has("scale")) {
+    if (transform.get_json("scale").is_number())
+      scale = Vec3f::Constant(transform.get_float("scale", 1.0f));
+    else
+      scale = transform.get_vec3("scale", scale);
+    if ((scale.array() == 0.0f).any()) transform.fail("scale", "scale must not be zero on any axis");
+  }
+  transform.finish();
+  Mat4f m = Mat4f::Identity();
+  m.block<3, 1>(0, 3) = translate;
+  Mat4f s = Mat4f::Identity();
+  s.diagonal().head<3>() = scale;
+  return m * rotation_xyz_degrees(rotate) * s;
+}
+
+void read_render_settings(const Parameters& root, RenderSettings& render) {
+  if (!root.has("render")) return;
+  const Parameters p = root.child("render");
+  render.width = p.get_int("width", render.width, 1, 16384);
+  render.height = p.get_int("height", render.height, 1, 16384);
+  render.spp = p.get_int("spp", render.spp, 1, 65536);
+  render.seed = uint64_t(p.get_int("seed", int(render.seed), 0));
+  render.paper = p.get_color("paper", render.paper);
+  render.background = p.get_color("background", render.paper);
+  render.background_alpha = p.get_float("background_alpha", render.background_alpha, 0.0f, 1.0f);
+  const std::string filter = p.get_choice("filter", "tent", {"tent", "box"});
+  render.filter = filter == "box" ? PixelFilter::Box : PixelFilter::Tent;
+  render.filter_radius = p.get_float("filter_radius", render.filter == PixelFilter::Box ? 0.5f : 1.0f, 0.05f, 4.0f);
+  p.finish();
+}
+
+CameraDesc read_camera(const Parameters& p) {
+  CameraDesc camera;
+  camera.where = p.location();
+  const std::string type = p.get_choice("type", "perspective", {"perspective", "orthographic"});
+  camera.type = type == "orthographic" ? CameraType::Orthographic : CameraType::Perspective;
+  camera.fov_degrees = p.get_float("fov", camera.fov_degrees, 0.01f, 179.0f);
+  camera.ortho_height = p.get_float("height", camera.ortho_height, 1e-6f);
+  camera.position = p.get_vec3("position", camera.position);
+  camera.look_at = p.get_vec3("look_at", camera.look_at);
+  camera.up = p.get_vec3("up", camera.up);
+  camera.name = p.get_string("name", "");
+  const Vec3f forward = camera.look_at - camera.position;
+  if (forward.norm() < 1e-9f) p.fail("look_at", "camera look_at must differ from its position");
+  if (camera.up.norm() < 1e-9f || forward.normalized().cross(camera.up.normalized()).norm() < 1e-6f)
+    p.fail("up", "camera up must not be zero or parallel to the viewing direction");
+  p.finish();
+  return camera;
+}
+
+LightDesc read_light(const Parameters& p) {
+  LightDesc light;
+  light.where = p.location();
+  const std::string type = p.get_choice("type", "directional", {"directional", "point", "spot", "ambient"});
+  light.type = type == "point" ? LightType::Point
+               : type == "spot" ? LightType::Spot
+               : type == "ambient" ? LightType::Ambient
+                                   : LightType::Directional;
+  light.name = p.get_string("name", "");
+  light.color = p.get_color("color", light.color);
+  light.intensity = p.get_float("intensity", light.intensity, 0.0f);
+  light.cast_shadows = p.get_bool("shadows", light.cast_shadows);
+  if (light.type == LightType::Directional || light.type == LightType::Spot) {
+    const Vec3f direction = p.get_vec3("direction", light.direction);
+    if (direction.norm() < 1e-9f) p.fail("direction", "light direction must not be zero");
+    light.direction = direction.normalized();
+  }
+  if (light.type == LightType::Point || light.type == LightType::Spot) light.position = p.get_vec3("position", light.position);
+  if (light.type == LightType::Spot) {
+    light.outer_cone_degrees = p.get_float("outer_cone", light.outer_cone_degrees, 0.0f, 90.0f);
+    light.inner_cone_degrees = p.get_float("inner_cone", std::min(light.inner_cone_degrees, light.outer_cone_degrees), 0.0f,
+                                           light.outer_cone_degrees);
+  }
+  p.finish();
+  return light;
+}
+
+// Loads mesh files once per scene even if several objects use them.
+class MeshFileCache {
+ public:
+  const ImportedScene& get(const fs::path& file, const SourceLocation& where) {
+    auto found = files_.find(file.string());
+    if (found == files_.end()) found = files_.emplace(file.string(), import_file(file, where)).first;
+    return found->second;
+  }
+
+ private:
+  std::map<std::string, ImportedScene> files_;
+};
+
+void read_objects(const Parameters& root, const fs::path& directory, MeshFileCache& files, std::vector<ObjectDesc>& out) {
+  if (!root.has("objects")) return;
+  const std::vector<Parameters> objects = root.child_array("objects");
+  for (size_t i = 0; i < objects.size(); ++i) {
+    const Parameters& p = objects[i];
+    const std::string mesh = p.require_string("mesh");
+    const SourceLocation mesh_where = p.location("mesh");
+    const std::string name = p.get_string("name", "");
+    const Mat4f transform = read_transform(p);
+    const std::string style = p.get_string("style", "");
+    const int subdivision = p.get_int("subdivision", 0, 0, 6);
+    p.finish();
+    auto add = [&](std::shared_ptr<const TriangleMesh> triangles, const std::string& default_name, const Mat4f& local,
+                   const std::string& source) {
+      ObjectDesc object;
+      object.name = name.empty() ? default_name : name;
+      object.mesh = std::move(triangles);
+      object.mesh_source = source;
+      object.transform = transform * local;
+      object.style = style;
+      object.subdivision = subdivision;
+      object.where = p.location();
+      out.push_back(std::move(object));
+    };
+    if (mesh.rfind("builtin:", 0) == 0) {
+      const std::string builtin = mesh.substr(8);
+      add(builtin_mesh(builtin, mesh_where), builtin, Mat4f::Identity(), mesh);
+      continue;
+    }
+    const fs::path file = fs::path(mesh).is_absolute() ? fs::path(mesh) : directory / mesh;
+    const ImportedScene& imported = files.get(file, mesh_where);
+    if (imported.objects.empty()) throw_input_error(mesh_where, "mesh file '" + mesh + "' contains no triangle mesh");
+    for (size_t k = 0; k < imported.objects.size(); ++k) {
+      const ObjectDesc& piece = imported.objects[k];
+      const std::string piece_name = imported.objects.size() == 1 ? fs::path(mesh).stem().string() : piece.name;
+      add(piece.mesh, piece_name, piece.transform, piece.mesh_source.empty() ? mesh : piece.mesh_source);
+    }
+  }
+}
+
+void read_styles(const Parameters& root, SceneDesc& scene) {
+  if (!root.has("styles")) return;
+  const Parameters styles = root.child("styles");
+  for (const std::string& name : styles.keys()) {
+    StyleDesc style;
+    style.name = name;
+    style.params = styles.child(name);
+    style.look = style.params.require_string("look");
+    scene.styles.push_back(std::move(style));
+  }
+  styles.finish();
+}
+
+}  // namespace
+
+std::vector<LightDesc> default_lights() {
+  LightDesc key;
+  key.type = LightType::Directional;
+  key.name = "default key";
+  key.direction = Vec3f(0.45f, -0.75f, -0.5f).normalized();
+  key.color = Rgb(1.0f, 0.95f, 0.88f);
+  LightDesc ambient;
+  ambient.type = LightType::Ambient;
+  ambient.name = "default ambient";
+  ambient.color = Rgb(0.8f, 0.85f, 1.0f);
+  ambient.intensity = 0.2f;
+  return {key, ambient};
+}
+
+CameraDesc frame_objects(const std::vector<ObjectDesc>& objects, float fov_degrees, float aspect) {
+  Vec3f lower = Vec3f::Constant(std::numeric_limits<float>::infinity()), upper = -lower;
+  for (const ObjectDesc& object : objects) {
+    for (const Vec3f& p : object.mesh->positions) {
+      const Vec3f world = transform_point(object.transform, p);
+      lower = lower.cwiseMin(world);
+      upper = upper.cwiseMax(world);
+    }
+  }
+  CameraDesc camera;
+  camera.fov_degrees = fov_degrees;
+  if (objects.empty()) return camera;
+  const Vec3f center = 0.5f * (lower + upper);
+  const float radius = std::max(1e-6f, 0.5f * (upper - lower).norm());
+  // Fit the bounding sphere in the narrower of the two fields of view.
+  const float half_vertical = radians(fov_degrees) * 0.5f;
+  const float half_narrowest = aspect >= 1.0f ? half_vertical : std::atan(std::tan(half_vertical) * aspect);
+  const float distance = radius / std::sin(half_narrowest) * 1.05f;
+  const Vec3f view_direction = Vec3f(0.55f, 0.4f, 1.0f).normalized();
+  camera.look_at = center;
+  camera.position = center + view_direction * distance;
+  camera.name = "automatic framing";
+  return camera;
+}
+
+SceneDesc load_scene_document(std::shared_ptr<JsonDocument> document, const std::vector<std::string>& overrides) {
+  // An empty `render` object lets --set render.width=… work on any scene.
+  if (document->root().is_object() && !document->root().contains("render")) document->root()["render"] = Json::object();
+  for (const std::string& assignment : overrides) apply_override(*document, assignment);
+  if (!document->root().is_object())
+    throw_input_error(document->locate(JsonPointer()), "a scene file must hold a JSON object");
+
+  SceneDesc scene;
+  scene.document = document;
+  scene.source = document->file_label();
+  const Parameters root(document, JsonPointer());
+  read_render_settings(root, scene.render);
+
+  MeshFileCache files;
+  std::vector<CameraDesc> imported_cameras;
+  if (root.has("import")) {
+    const Json& value = root.get_json("import");
+    std::vector<std::string> imports;
+    if (value.is_string()) imports.push_back(value.get<std::string>());
+    else if (value.is_array() && std::all_of(value.begin(), value.end(), [](const Json& v) { return v.is_string(); }))
+      for (const Json& v : value) imports.push_back(v.get<std::string>());
+    else
+      root.fail("import", "import must be a file path or an array of file paths");
+    for (const std::string& path : imports) {
+      const fs::path file = fs::path(path).is_absolute() ? fs::path(path) : document->directory() / path;
+      const ImportedScene& imported = files.get(file, root.location("import"));
+      scene.objects.insert(scene.objects.end(), imported.objects.begin(), imported.objects.end());
+      imported_cameras.insert(imported_cameras.end(), imported.cameras.begin(), imported.cameras.end());
+      scene.lights.insert(scene.lights.end(), imported.lights.begin(), imported.lights.end());
+    }
+  }
+  read_objects(root, document->directory(), files, scene.objects);
+  if (scene.objects.empty()) throw_input_error(document->locate(JsonPointer()), "the scene has no objects to render");
+
+  if (root.has("lights")) {
+    for (const Parameters& light : root.child_array("lights")) scene.lights.push_back(read_light(light));
+  }
+  if (scene.lights.empty()) scene.lights = default_lights();
+
+  read_styles(root, scene);
+  for (const ObjectDesc& object : scene.objects) {
+    if (!object.style.empty() && !scene.find_style(object.style)) {
+      std::vector<std::string> names;
+      for (const StyleDesc& style : scene.styles) names.push_back(style.name);
+      std::string message = "unknown style '" + object.style + "'";
+      const std::string suggestion = closest_match(object.style, names);
+      if (!suggestion.empty()) message += " — did you mean '" + suggestion + "'?";
+      throw_input_error(object.where, message);
+    }
+  }
+  scene.paints = root.optional_child("paints");
+
+  const bool size_given = root.has("render") && (root.child("render").has("width") || root.child("render").has("height"));
+  if (root.has("camera")) {
+    scene.camera = read_camera(root.child("camera"));
+  } else if (!imported_cameras.empty()) {
+    scene.camera = imported_cameras.front();
+    // A glTF camera carries the aspect ratio it was framed for (Blender's
+    // render size); keep it so the framing is exactly the exporter's.
+    if (scene.camera.aspect_ratio && !size_given)
+      scene.render.height = std::max(1, int(std::lround(float(scene.render.width) / *scene.camera.aspect_ratio)));
+  } else {
+    scene.camera = frame_objects(scene.objects, 40.0f, float(scene.render.width) / float(scene.render.height));
+  }
+  root.accept("animation");  // read by the animation module
+  root.finish();
+  return scene;
+}
+
+SceneDesc load_scene_file(const fs::path& file, const std::vector<std::string>& overrides) {
+  const SourceLocation where{file.string()};
+  std::error_code error;
+  if (!fs::exists(file, error)) throw_input_error(where, "cannot read scene '" + file.string() + "': no such file");
+  if (fs::is_directory(file, error)) throw_input_error(where, "cannot read scene '" + file.string() + "': it is a folder");
+  if (is_json(file)) return load_scene_document(JsonDocument::parse_file(file), overrides);
+  // A glTF or mesh file: a scene of just that file, framed automatically when it has no camera.
+  Json scene = Json::object();
+  scene["render"] = Json::object();
+  if (is_gltf(file)) {
+    scene["import"] = fs::absolute(file).string();
+  } else {
+    scene["objects"] = Json::array({Json{{"mesh", fs::absolute(file).string()}}});
+  }
+  return load_scene_document(JsonDocument::from_json(scene, file.string(), fs::absolute(file).parent_path()), overrides);
+}
+
+SceneDesc load_demo_scene(const std::vector<std::string>& overrides) {
+  return load_scene_document(JsonDocument::parse_text(demo_scene_json(), "builtin:demo"), overrides);
+}
+
+}  // namespace limner

@@ -1,0 +1,64 @@
+// Writes an ImageBuffer (linear, premultiplied R,G,B,A plus AOV channels) to
+// PNG, OpenEXR or TIFF through OpenImageIO, atomically (see atomic_file.h).
+//
+// What each format gets:
+// - PNG: 8-bit RGBA. Colour is un-premultiplied (straight alpha, as the PNG
+//   specification defines it), sRGB-encoded, rounded and clamped; alpha is
+//   linear coverage. Where A = 0 the colour is the background. AOV channels are
+//   dropped: PNG holds only the beauty image.
+// - OpenEXR: every channel, 32-bit float (exact; half would lose AOV precision
+//   such as depth), linear and premultiplied as in the buffer, channel names
+//   exactly as in the buffer ("N.X" etc., which EXR readers show as layers),
+//   zip compression. The background is not applied: RGB = 0 where A = 0 is the
+//   valid premultiplied value, and a compositor supplies its own background.
+// - TIFF: 16-bit RGBA, encoded like the PNG (un-premultiplied, sRGB, alpha
+//   stored as unassociated extra sample), zip compression. It is the
+//   higher-precision PNG for print and paint programs; linear float work
+//   belongs in EXR.
+// Files carry no wall-clock time, so the same image gives the same bytes.
+#pragma once
+
+#include "core/color.h"
+#include "core/error.h"
+#include "io/image_buffer.h"
+
+#include <filesystem>
+#include <map>
+#include <string>
+
+namespace limner {
+
+enum class ImageFormat { Png, Exr, Tiff };
+
+// The format for a file name by its extension (case-insensitive: .png, .exr,
+// .tif, .tiff). Anything else is a BadInput error at `where`.
+ImageFormat image_format_for(const std::filesystem::path& path, const SourceLocation& where);
+
+// Checks, before any rendering, that `path` can be written: a supported
+// extension, an existing parent folder in which a file can be created (tried
+// by creating and removing a temporary file), and not a directory itself.
+// Throws a BadInput error at `where` otherwise.
+void check_output_path(const std::filesystem::path& path, const SourceLocation& where);
+
+struct WriteOptions {
+  // Colour (linear) written where A = 0 in PNG and TIFF.
+  Rgb background = Rgb::Zero();
+  // PNG only. true: straight alpha (the PNG standard). false: associated alpha,
+  // the sRGB-encoded straight colour multiplied by A (what 8-bit premultiplied
+  // pipelines such as game engines expect); the background is then unused,
+  // because an associated colour at A = 0 is 0.
+  bool png_straight_alpha = true;
+  // String attributes stored in the file, e.g. "limner:scene", "limner:spp".
+  // OpenEXR keeps them all; PNG and TIFF keep what their format can hold.
+  std::map<std::string, std::string> metadata;
+};
+
+// Writes `image` to `path` in the format of its extension. The buffer needs
+// channels R, G, B (A is optional and taken as 1 when absent). Throws
+// limner::Error: BadInput for an unsupported extension, RenderFailure for an
+// empty buffer or a failed write (with OpenImageIO's message); on failure an
+// existing file at `path` is left untouched and no temporary file remains.
+void write_image(const std::filesystem::path& path, const ImageBuffer& image,
+                 const WriteOptions& options = {});
+
+}  // namespace limner

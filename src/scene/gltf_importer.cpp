@@ -1,0 +1,468 @@
+// glTF 2.0 import through tinygltf: meshes, the node hierarchy, cameras and
+// KHR_lights_punctual. Debian ships tinygltf as a compiled shared library, so
+// this file only includes the header (no TINYGLTF_IMPLEMENTATION).
+//
+// Conventions (glTF 2.0 specification): right-handed, +Y up, metres; node
+// matrices are column-major; a node's local matrix is `matrix` or T·R·S;
+// cameras and punctual lights look / point down their node's −Z with +Y up,
+// which is limner's CameraDesc convention too. The scale of a camera's or a
+// light's world matrix is ignored.
+//
+// Light units: glTF gives point and spot intensity in candela and directional
+// intensity in lux. limner keeps the raw number in LightDesc::intensity and
+// the renderer treats it as a plain scale factor on the light's colour.
+#include "scene/importer.h"
+
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstring>
+#include <map>
+#include <numbers>
+#include <utility>
+
+namespace limner {
+namespace {
+
+// Images are never decoded: limner takes no colours from glTF materials, and a
+// missing or undecodable texture should not stop a mesh from loading.
+bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
+                void*) {
+  return true;
+}
+
+// Local matrix of a node: `matrix` (column-major) if given, else T·R·S.
+Mat4d node_local_matrix(const tinygltf::Node& node) {
+  if (node.matrix.size() == 16) return Eigen::Map<const Mat4d>(node.matrix.data());
+  Eigen::Affine3d local = Eigen::Affine3d::Identity();
+  if (node.translation.size() == 3)
+    local.translate(Vec3d(node.translation[0], node.translation[1], node.translation[2]));
+  if (node.rotation.size() == 4) {
+    // glTF stores x, y, z, w; Eigen's constructor takes w first.
+    Eigen::Quaterniond q(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
+    if (q.norm() > 0.0) local.rotate(q.normalized());
+  }
+  if (node.scale.size() == 3) local.scale(Vec3d(node.scale[0], node.scale[1], node.scale[2]));
+  return local.matrix();
+}
+
+// Normalised value of an integer component (glTF 2.0 §3.11, "normalized" accessors).
+double normalized_value(double raw, int component_type) {
+  switch (component_type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE: return std::max(raw / 127.0, -1.0);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return raw / 255.0;
+    case TINYGLTF_COMPONENT_TYPE_SHORT: return std::max(raw / 32767.0, -1.0);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return raw / 65535.0;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return raw / 4294967295.0;
+    default: return raw;
+  }
+}
+
+template <typename T>
+double load_component(const unsigned char* bytes) {
+  T value;
+  std::memcpy(&value, bytes, sizeof(T));  // buffers need not be aligned
+  return double(value);
+}
+
+double component_value(const unsigned char* bytes, int component_type) {
+  switch (component_type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE: return load_component<int8_t>(bytes);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return load_component<uint8_t>(bytes);
+    case TINYGLTF_COMPONENT_TYPE_SHORT: return load_component<int16_t>(bytes);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return load_component<uint16_t>(bytes);
+    case TINYGLTF_COMPONENT_TYPE_INT: return load_component<int32_t>(bytes);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return load_component<uint32_t>(bytes);
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: return load_component<float>(bytes);
+    case TINYGLTF_COMPONENT_TYPE_DOUBLE: return load_component<double>(bytes);
+    default: return 0.0;
+  }
+}
+
+// Orthonormal camera / light frame of a world matrix: −Z is kept as the
+// viewing direction, +Y is made perpendicular to it, scale and shear dropped.
+struct Frame {
+  Vec3d origin, right, up, forward;
+};
+
+class GltfReader {
+ public:
+  GltfReader(const std::filesystem::path& file, const tinygltf::Model& model, const SourceLocation& where)
+      : label_(file.string()), model_(model), where_(where) {}
+
+  ImportedScene read() {
+    std::vector<int> roots;
+    if (model_.defaultScene >= 0 || !model_.scenes.empty()) {
+      const int scene = model_.defaultScene >= 0 ? model_.defaultScene : 0;
+      if (scene >= int(model_.scenes.size()))
+        fail("the default scene " + std::to_string(scene) + " does not exist");
+      roots = model_.scenes[scene].nodes;
+    } else {
+      // No scenes: every node that is nobody's child is a root.
+      std::vector<bool> is_child(model_.nodes.size(), false);
+      for (const tinygltf::Node& node : model_.nodes)
+        for (int child : node.children)
+          if (child >= 0 && child < int(model_.nodes.size())) is_child[child] = true;
+      for (size_t i = 0; i < model_.nodes.size(); ++i)
+        if (!is_child[i]) roots.push_back(int(i));
+    }
+    on_path_.assign(model_.nodes.size(), false);
+    for (int root : roots) visit(root, Mat4d::Identity());
+    return std::move(scene_);
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& message) const {
+    throw_input_error(where_, "glTF file '" + label_ + "': " + message);
+  }
+
+  void visit(int node_index, const Mat4d& parent_to_world) {
+    if (node_index < 0 || node_index >= int(model_.nodes.size()))
+      fail("node " + std::to_string(node_index) + " does not exist");
+    if (on_path_[node_index]) fail("node " + std::to_string(node_index) + " is its own ancestor");
+    on_path_[node_index] = true;
+    const tinygltf::Node& node = model_.nodes[node_index];
+    const Mat4d node_to_world = parent_to_world * node_local_matrix(node);
+    if (node.mesh >= 0) add_mesh_instance(node_index, node_to_world);
+    if (node.camera >= 0) add_camera(node_index, node_to_world);
+    if (const int light = node_light(node); light >= 0) add_light(node_index, light, node_to_world);
+    for (int child : node.children) visit(child, node_to_world);
+    on_path_[node_index] = false;
+  }
+
+  std::string node_label(int node_index) const {
+    const std::string& name = model_.nodes[node_index].name;
+    return name.empty() ? "node " + std::to_string(node_index) : "node '" + name + "'";
+  }
+
+  // ---- meshes ----------------------------------------------------------
+
+  void add_mesh_instance(int node_index, const Mat4d& node_to_world) {
+    const tinygltf::Node& node = model_.nodes[node_index];
+    if (node.mesh >= int(model_.meshes.size()))
+      fail(node_label(node_index) + " refers to mesh " + std::to_string(node.mesh) + ", which does not exist");
+    const tinygltf::Mesh& mesh = model_.meshes[node.mesh];
+    const std::string mesh_name = mesh.name.empty() ? std::to_string(node.mesh) : mesh.name;
+    const std::string base_name =
+        !node.name.empty() ? node.name : (!mesh.name.empty() ? mesh.name : "mesh " + std::to_string(node.mesh));
+    for (size_t p = 0; p < mesh.primitives.size(); ++p) {
+      std::shared_ptr<const TriangleMesh> triangles = primitive_mesh(node.mesh, int(p));
+      if (!triangles) continue;  // points or lines
+      ObjectDesc object;
+      object.name = mesh.primitives.size() > 1 ? base_name + "/primitive " + std::to_string(p) : base_name;
+      object.mesh = std::move(triangles);
+      object.mesh_source = label_ + "#" + mesh_name + "/" + std::to_string(p);
+      object.transform = node_to_world.cast<float>();
+      object.where = where_;
+      scene_.objects.push_back(std::move(object));
+    }
+  }
+
+  // One TriangleMesh per (mesh, primitive), shared by every node instancing it.
+  std::shared_ptr<const TriangleMesh> primitive_mesh(int mesh_index, int primitive_index) {
+    const auto key = std::make_pair(mesh_index, primitive_index);
+    if (auto found = meshes_.find(key); found != meshes_.end()) return found->second;
+    std::shared_ptr<const TriangleMesh> mesh = build_primitive(mesh_index, primitive_index);
+    meshes_.emplace(key, mesh);
+    return mesh;
+  }
+
+  std::shared_ptr<const TriangleMesh> build_primitive(int mesh_index, int primitive_index) {
+    const tinygltf::Mesh& source = model_.meshes[mesh_index];
+    const tinygltf::Primitive& primitive = source.primitives[primitive_index];
+    const std::string what = "mesh '" + (source.name.empty() ? std::to_string(mesh_index) : source.name) +
+                             "' primitive " + std::to_string(primitive_index);
+    const int mode = primitive.mode < 0 ? TINYGLTF_MODE_TRIANGLES : primitive.mode;
+    if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN)
+      return nullptr;
+
+    auto mesh = std::make_shared<TriangleMesh>();
+    mesh->name = source.name.empty() ? "mesh " + std::to_string(mesh_index) : source.name;
+    if (source.primitives.size() > 1) mesh->name += "/" + std::to_string(primitive_index);
+
+    const auto position = primitive.attributes.find("POSITION");
+    if (position == primitive.attributes.end()) fail(what + " has no POSITION attribute");
+    const std::vector<double> positions = read_accessor(position->second, {TINYGLTF_TYPE_VEC3}, what + " POSITION");
+    const size_t vertex_count = positions.size() / 3;
+    mesh->positions.resize(vertex_count);
+    for (size_t v = 0; v < vertex_count; ++v)
+      mesh->positions[v] = Vec3f(float(positions[3 * v]), float(positions[3 * v + 1]), float(positions[3 * v + 2]));
+
+    if (const auto normal = primitive.attributes.find("NORMAL"); normal != primitive.attributes.end()) {
+      const std::vector<double> normals = read_accessor(normal->second, {TINYGLTF_TYPE_VEC3}, what + " NORMAL");
+      if (normals.size() != positions.size())
+        fail(what + " has " + std::to_string(normals.size() / 3) + " normals for " + std::to_string(vertex_count) +
+             " vertices");
+      mesh->normals.resize(vertex_count);
+      for (size_t v = 0; v < vertex_count; ++v)
+        mesh->normals[v] = Vec3f(float(normals[3 * v]), float(normals[3 * v + 1]), float(normals[3 * v + 2]));
+    }
+    if (const auto uv = primitive.attributes.find("TEXCOORD_0"); uv != primitive.attributes.end()) {
+      const std::vector<double> uvs = read_accessor(uv->second, {TINYGLTF_TYPE_VEC2}, what + " TEXCOORD_0");
+      if (uvs.size() / 2 != vertex_count)
+        fail(what + " has " + std::to_string(uvs.size() / 2) + " texture coordinates for " +
+             std::to_string(vertex_count) + " vertices");
+      mesh->uvs.resize(vertex_count);
+      for (size_t v = 0; v < vertex_count; ++v) mesh->uvs[v] = Vec2f(float(uvs[2 * v]), float(uvs[2 * v + 1]));
+    }
+
+    std::vector<uint32_t> indices;
+    if (primitive.indices >= 0) {
+      if (primitive.indices < int(model_.accessors.size())) {
+        const int type = model_.accessors[primitive.indices].componentType;
+        if (type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+            type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+          fail(what + " indices must be unsigned byte, short or int (component type " + std::to_string(type) + ")");
+      }
+      const std::vector<double> values = read_accessor(primitive.indices, {TINYGLTF_TYPE_SCALAR}, what + " indices");
+      indices.assign(values.begin(), values.end());
+    } else {
+      indices.resize(vertex_count);
+      for (size_t v = 0; v < vertex_count; ++v) indices[v] = uint32_t(v);
+    }
+    mesh->triangles = assemble_triangles(indices, mode);
+
+    try {
+      validate_mesh(*mesh, where_);
+    } catch (const Error& error) {
+      fail(error.message());
+    }
+    if (!mesh->has_normals() || !normals_usable(*mesh))
+      compute_vertex_normals(*mesh);
+    else
+      for (Vec3f& n : mesh->normals) n.normalize();
+    return mesh;
+  }
+
+  // glTF 2.0 §3.7.2.1: triangle i of a strip is (v_i, v_{i+1+i%2}, v_{i+2-i%2}),
+  // of a fan (v_{i+1}, v_{i+2}, v_0). Strips and fans repeat vertices to stitch;
+  // such zero-area triangles are dropped.
+  static std::vector<Vec3i> assemble_triangles(const std::vector<uint32_t>& indices, int mode) {
+    std::vector<Vec3i> triangles;
+    auto add = [&](uint32_t a, uint32_t b, uint32_t c, bool drop_repeats) {
+      if (drop_repeats && (a == b || b == c || a == c)) return;
+      triangles.emplace_back(int(a), int(b), int(c));
+    };
+    if (mode == TINYGLTF_MODE_TRIANGLES) {
+      triangles.reserve(indices.size() / 3);
+      for (size_t i = 0; i + 2 < indices.size(); i += 3) add(indices[i], indices[i + 1], indices[i + 2], false);
+    } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+      for (size_t i = 0; i + 2 < indices.size(); ++i)
+        add(indices[i], indices[i + 1 + i % 2], indices[i + 2 - i % 2], true);
+    } else {
+      for (size_t i = 0; i + 2 < indices.size(); ++i) add(indices[i + 1], indices[i + 2], indices[0], true);
+    }
+    return triangles;
+  }
+
+  static bool normals_usable(const TriangleMesh& mesh) {
+    for (const Vec3f& n : mesh.normals)
+      if (!(n.squaredNorm() > 0.0f)) return false;
+    return true;
+  }
+
+  // ---- accessors -------------------------------------------------------
+
+  // Bytes [offset, offset + length) of buffer view `view_index`, bounds-checked.
+  const unsigned char* view_bytes(int view_index, size_t offset, size_t length, size_t* stride,
+                                  const std::string& what) const {
+    if (view_index < 0 || view_index >= int(model_.bufferViews.size()))
+      fail(what + " refers to buffer view " + std::to_string(view_index) + ", which does not exist");
+    const tinygltf::BufferView& view = model_.bufferViews[view_index];
+    if (view.buffer < 0 || view.buffer >= int(model_.buffers.size()))
+      fail(what + ": buffer view " + std::to_string(view_index) + " refers to a missing buffer");
+    const tinygltf::Buffer& buffer = model_.buffers[view.buffer];
+    if (view.byteOffset + view.byteLength > buffer.data.size())
+      fail(what + ": buffer view " + std::to_string(view_index) + " runs past the end of its buffer");
+    if (offset + length > view.byteLength)
+      fail(what + " runs past the end of buffer view " + std::to_string(view_index));
+    if (stride) *stride = view.byteStride;
+    return buffer.data.data() + view.byteOffset + offset;
+  }
+
+  // All values of an accessor, element by element, normalised if the accessor
+  // says so, with sparse substitutions applied.
+  std::vector<double> read_accessor(int accessor_index, std::initializer_list<int> types,
+                                    const std::string& what) const {
+    if (accessor_index < 0 || accessor_index >= int(model_.accessors.size()))
+      fail(what + " refers to accessor " + std::to_string(accessor_index) + ", which does not exist");
+    const tinygltf::Accessor& accessor = model_.accessors[accessor_index];
+    if (std::find(types.begin(), types.end(), accessor.type) == types.end())
+      fail(what + ": accessor " + std::to_string(accessor_index) + " has the wrong element type");
+    const int components = tinygltf::GetNumComponentsInType(uint32_t(accessor.type));
+    const int component_size = tinygltf::GetComponentSizeInBytes(uint32_t(accessor.componentType));
+    if (components <= 0 || component_size <= 0)
+      fail(what + ": accessor " + std::to_string(accessor_index) + " has an unknown component type");
+    const size_t element_size = size_t(components) * size_t(component_size);
+    const size_t count = accessor.count;
+
+    std::vector<double> values(count * components, 0.0);
+    auto decode = [&](const unsigned char* bytes, size_t stride, size_t n, double* out) {
+      for (size_t e = 0; e < n; ++e)
+        for (int c = 0; c < components; ++c) {
+          const double raw = component_value(bytes + e * stride + c * component_size, accessor.componentType);
+          out[e * components + c] = accessor.normalized ? normalized_value(raw, accessor.componentType) : raw;
+        }
+    };
+
+    if (accessor.bufferView >= 0 && count > 0) {
+      size_t stride = 0;
+      view_bytes(accessor.bufferView, 0, 0, &stride, what);
+      if (stride == 0) stride = element_size;
+      if (stride < element_size || stride % size_t(component_size) != 0)
+        fail(what + ": byte stride " + std::to_string(stride) + " does not fit its elements");
+      const size_t span = (count - 1) * stride + element_size;
+      const unsigned char* bytes = view_bytes(accessor.bufferView, accessor.byteOffset, span, nullptr, what);
+      decode(bytes, stride, count, values.data());
+    }
+
+    if (accessor.sparse.isSparse && accessor.sparse.count > 0) {
+      const size_t n = size_t(accessor.sparse.count);
+      const int index_type = accessor.sparse.indices.componentType;
+      const int index_size = tinygltf::GetComponentSizeInBytes(uint32_t(index_type));
+      if (index_size <= 0) fail(what + ": sparse indices have an unknown component type");
+      const unsigned char* index_bytes = view_bytes(accessor.sparse.indices.bufferView,
+                                                    size_t(accessor.sparse.indices.byteOffset), n * index_size,
+                                                    nullptr, what + " (sparse indices)");
+      const unsigned char* value_bytes = view_bytes(accessor.sparse.values.bufferView,
+                                                    size_t(accessor.sparse.values.byteOffset), n * element_size,
+                                                    nullptr, what + " (sparse values)");
+      std::vector<double> replacements(n * components);
+      decode(value_bytes, element_size, n, replacements.data());
+      for (size_t s = 0; s < n; ++s) {
+        const double target = component_value(index_bytes + s * index_size, index_type);
+        if (!(target >= 0.0 && target < double(count)))
+          fail(what + ": sparse index " + std::to_string(target) + " is out of range");
+        std::copy_n(&replacements[s * components], components, &values[size_t(target) * components]);
+      }
+    }
+    return values;
+  }
+
+  // ---- cameras and lights ------------------------------------------------
+
+  Frame frame_of(int node_index, const Mat4d& node_to_world) const {
+    const Vec3d backward = node_to_world.block<3, 1>(0, 2);
+    const Vec3d y_axis = node_to_world.block<3, 1>(0, 1);
+    const double z_length = backward.norm();
+    const Vec3d z = backward / z_length;
+    const Vec3d y_rejected = y_axis - y_axis.dot(z) * z;
+    const double y_length = y_rejected.norm();
+    if (!(z_length > 0.0) || !(y_length > 1e-12 * y_axis.norm()) || !node_to_world.allFinite())
+      fail(node_label(node_index) + " has a degenerate transform (zero scale)");
+    Frame frame;
+    frame.origin = node_to_world.block<3, 1>(0, 3);
+    frame.forward = -z;
+    frame.up = y_rejected / y_length;
+    frame.right = frame.up.cross(z);
+    return frame;
+  }
+
+  void add_camera(int node_index, const Mat4d& node_to_world) {
+    const tinygltf::Node& node = model_.nodes[node_index];
+    if (node.camera >= int(model_.cameras.size()))
+      fail(node_label(node_index) + " refers to camera " + std::to_string(node.camera) + ", which does not exist");
+    const tinygltf::Camera& source = model_.cameras[node.camera];
+    CameraDesc camera;
+    camera.name = !source.name.empty() ? source.name : node.name;
+    camera.where = where_;
+    if (source.type == "perspective") {
+      camera.type = CameraType::Perspective;
+      if (!(source.perspective.yfov > 0.0)) fail("camera '" + camera.name + "' has no positive yfov");
+      camera.fov_degrees = float(source.perspective.yfov * 180.0 / std::numbers::pi);
+      if (source.perspective.aspectRatio > 0.0) camera.aspect_ratio = float(source.perspective.aspectRatio);
+    } else if (source.type == "orthographic") {
+      camera.type = CameraType::Orthographic;
+      const double ymag = std::abs(source.orthographic.ymag);
+      const double xmag = std::abs(source.orthographic.xmag);
+      if (!(ymag > 0.0)) fail("camera '" + camera.name + "' has no positive ymag");
+      camera.ortho_height = float(2.0 * ymag);  // ymag is half the visible height
+      if (xmag > 0.0) camera.aspect_ratio = float(xmag / ymag);
+    } else {
+      fail("camera '" + camera.name + "' has unknown type '" + source.type + "'");
+    }
+    const Frame frame = frame_of(node_index, node_to_world);
+    Mat4d camera_to_world = Mat4d::Identity();
+    camera_to_world.block<3, 1>(0, 0) = frame.right;
+    camera_to_world.block<3, 1>(0, 1) = frame.up;
+    camera_to_world.block<3, 1>(0, 2) = -frame.forward;
+    camera_to_world.block<3, 1>(0, 3) = frame.origin;
+    camera.camera_to_world = camera_to_world.cast<float>();
+    camera.position = frame.origin.cast<float>();
+    camera.look_at = (frame.origin + frame.forward).cast<float>();
+    camera.up = frame.up.cast<float>();
+    scene_.cameras.push_back(std::move(camera));
+  }
+
+  // KHR_lights_punctual puts the light on a node as extensions.KHR_lights_punctual.light.
+  static int node_light(const tinygltf::Node& node) {
+    const auto extension = node.extensions.find("KHR_lights_punctual");
+    if (extension == node.extensions.end() || !extension->second.Has("light")) return -1;
+    const tinygltf::Value& light = extension->second.Get("light");
+    return light.IsNumber() ? light.GetNumberAsInt() : -1;
+  }
+
+  void add_light(int node_index, int light_index, const Mat4d& node_to_world) {
+    if (light_index >= int(model_.lights.size()))
+      fail(node_label(node_index) + " refers to light " + std::to_string(light_index) + ", which does not exist");
+    const tinygltf::Light& source = model_.lights[light_index];
+    LightDesc light;
+    light.name = !source.name.empty() ? source.name : model_.nodes[node_index].name;
+    light.where = where_;
+    if (source.color.size() == 3)
+      light.color = Rgb(float(source.color[0]), float(source.color[1]), float(source.color[2]));
+    light.intensity = float(source.intensity);
+    const Frame frame = frame_of(node_index, node_to_world);
+    light.position = frame.origin.cast<float>();
+    light.direction = frame.forward.cast<float>();
+    if (source.type == "directional") {
+      light.type = LightType::Directional;
+    } else if (source.type == "point") {
+      light.type = LightType::Point;
+    } else if (source.type == "spot") {
+      light.type = LightType::Spot;
+      light.inner_cone_degrees = float(source.spot.innerConeAngle * 180.0 / std::numbers::pi);
+      light.outer_cone_degrees = float(source.spot.outerConeAngle * 180.0 / std::numbers::pi);
+    } else {
+      fail("light '" + light.name + "' has unknown type '" + source.type + "'");
+    }
+    scene_.lights.push_back(std::move(light));
+  }
+
+  std::string label_;
+  const tinygltf::Model& model_;
+  SourceLocation where_;
+  ImportedScene scene_;
+  std::map<std::pair<int, int>, std::shared_ptr<const TriangleMesh>> meshes_;
+  std::vector<bool> on_path_;
+};
+
+std::string trimmed(std::string text) {
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+  return text;
+}
+
+}  // namespace
+
+ImportedScene import_gltf(const std::filesystem::path& file, const SourceLocation& where) {
+  tinygltf::TinyGLTF loader;
+  loader.SetImageLoader(skip_image, nullptr);
+  tinygltf::Model model;
+  std::string error, warning;
+  std::string extension = file.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  const bool loaded = extension == ".glb" ? loader.LoadBinaryFromFile(&model, &error, &warning, file.string())
+                                          : loader.LoadASCIIFromFile(&model, &error, &warning, file.string());
+  // Warnings from tinygltf 2.7 only concern images, which limner does not use;
+  // they are reported only when the load fails as well.
+  if (!loaded) {
+    std::string message = trimmed(error);
+    if (!trimmed(warning).empty()) message += (message.empty() ? "" : "; ") + trimmed(warning);
+    if (message.empty()) message = "tinygltf could not parse it";
+    throw_input_error(where, "cannot load glTF file '" + file.string() + "': " + message);
+  }
+  return GltfReader(file, model, where).read();
+}
+
+}  // namespace limner

@@ -1,0 +1,152 @@
+// Mesh files in any format Assimp reads (OBJ, PLY, STL, FBX, Collada, …):
+// one TriangleMesh per Assimp mesh, shared by the nodes that instance it, with
+// the node transforms baked into ObjectDesc::transform. Cameras and lights are
+// ignored (for glTF use import_gltf: Assimp 5.2 gets glTF cameras wrong).
+#include "scene/importer.h"
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <fstream>
+#include <system_error>
+
+namespace limner {
+namespace {
+
+// aiMatrix4x4 is row-major (a1..a4 is the first row) and, like Eigen here,
+// acts on column vectors with the translation in the fourth column, so the
+// element (row, column) carries over unchanged.
+Mat4d to_eigen(const aiMatrix4x4& m) {
+  Mat4d result;
+  for (unsigned row = 0; row < 4; ++row)
+    for (unsigned column = 0; column < 4; ++column) result(row, column) = double(m[row][column]);
+  return result;
+}
+
+class MeshFileReader {
+ public:
+  MeshFileReader(const std::filesystem::path& file, const aiScene& scene, const SourceLocation& where)
+      : label_(file.string()), scene_(scene), where_(where), meshes_(scene.mNumMeshes) {}
+
+  ImportedScene read() {
+    if (scene_.mRootNode) visit(*scene_.mRootNode, Mat4d::Identity());
+    if (result_.objects.empty()) fail("the file has no triangles");
+    return std::move(result_);
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& message) const {
+    throw_input_error(where_, "mesh file '" + label_ + "': " + message);
+  }
+
+  void visit(const aiNode& node, const Mat4d& parent_to_world) {
+    const Mat4d node_to_world = parent_to_world * to_eigen(node.mTransformation);
+    for (unsigned i = 0; i < node.mNumMeshes; ++i) {
+      const unsigned mesh_index = node.mMeshes[i];
+      if (mesh_index >= scene_.mNumMeshes) fail("a node refers to a mesh that does not exist");
+      std::shared_ptr<const TriangleMesh> mesh = triangle_mesh(mesh_index);
+      if (!mesh) continue;  // points or lines
+      ObjectDesc object;
+      const std::string node_name = node.mName.C_Str();
+      const std::string mesh_name = mesh_label(mesh_index);
+      object.name = node_name.empty() ? mesh_name : (node.mNumMeshes > 1 ? node_name + "/" + mesh_name : node_name);
+      object.mesh = std::move(mesh);
+      object.mesh_source = scene_.mNumMeshes > 1 ? label_ + "#" + mesh_name : label_;
+      object.transform = node_to_world.cast<float>();
+      object.where = where_;
+      result_.objects.push_back(std::move(object));
+    }
+    for (unsigned c = 0; c < node.mNumChildren; ++c) visit(*node.mChildren[c], node_to_world);
+  }
+
+  std::string mesh_label(unsigned mesh_index) const {
+    const std::string name = scene_.mMeshes[mesh_index]->mName.C_Str();
+    return name.empty() ? "mesh " + std::to_string(mesh_index) : name;
+  }
+
+  // Built on first use and shared by every node instancing the mesh.
+  std::shared_ptr<const TriangleMesh> triangle_mesh(unsigned mesh_index) {
+    std::optional<std::shared_ptr<const TriangleMesh>>& cached = meshes_[mesh_index];
+    if (!cached) cached = build(*scene_.mMeshes[mesh_index], mesh_label(mesh_index));
+    return *cached;
+  }
+
+  std::shared_ptr<const TriangleMesh> build(const aiMesh& source, const std::string& name) const {
+    // aiProcess_SortByPType leaves each mesh with one primitive type.
+    if (!(source.mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) return nullptr;
+    auto mesh = std::make_shared<TriangleMesh>();
+    mesh->name = name;
+    const unsigned vertex_count = source.mNumVertices;
+    mesh->positions.resize(vertex_count);
+    for (unsigned v = 0; v < vertex_count; ++v) {
+      const aiVector3D& p = source.mVertices[v];
+      mesh->positions[v] = Vec3f(p.x, p.y, p.z);
+    }
+    if (source.mNormals) {
+      mesh->normals.resize(vertex_count);
+      for (unsigned v = 0; v < vertex_count; ++v) {
+        const aiVector3D& n = source.mNormals[v];
+        mesh->normals[v] = Vec3f(n.x, n.y, n.z);
+      }
+    }
+    if (source.mTextureCoords[0]) {
+      mesh->uvs.resize(vertex_count);
+      for (unsigned v = 0; v < vertex_count; ++v) {
+        const aiVector3D& uv = source.mTextureCoords[0][v];
+        mesh->uvs[v] = Vec2f(uv.x, uv.y);
+      }
+    }
+    mesh->triangles.reserve(source.mNumFaces);
+    for (unsigned f = 0; f < source.mNumFaces; ++f) {
+      const aiFace& face = source.mFaces[f];
+      if (face.mNumIndices != 3) continue;  // a stray point or line
+      mesh->triangles.emplace_back(int(face.mIndices[0]), int(face.mIndices[1]), int(face.mIndices[2]));
+    }
+    try {
+      validate_mesh(*mesh, where_);
+    } catch (const Error& error) {
+      fail(error.message());
+    }
+    bool normals_usable = mesh->has_normals();
+    for (const Vec3f& n : mesh->normals) normals_usable = normals_usable && n.squaredNorm() > 0.0f;
+    if (normals_usable)
+      for (Vec3f& n : mesh->normals) n.normalize();
+    else
+      compute_vertex_normals(*mesh);
+    return mesh;
+  }
+
+  std::string label_;
+  const aiScene& scene_;
+  SourceLocation where_;
+  ImportedScene result_;
+  std::vector<std::optional<std::shared_ptr<const TriangleMesh>>> meshes_;
+};
+
+}  // namespace
+
+ImportedScene import_mesh_file(const std::filesystem::path& file, const SourceLocation& where) {
+  const std::string label = file.string();
+  std::error_code status_error;
+  if (!std::filesystem::is_regular_file(file, status_error))
+    throw_input_error(where, "cannot read mesh file '" + label + "': " +
+                                 (std::filesystem::exists(file, status_error) ? "not a regular file"
+                                                                               : "no such file"));
+  if (!std::ifstream(file, std::ios::binary))
+    throw_input_error(where, "cannot read mesh file '" + label + "': permission denied");
+
+  // No aiProcess_ConvertToLeftHanded (limner is right-handed, like the files)
+  // and no aiProcess_FlipUVs: texture coordinates stay as the file stores them.
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(label, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                                      aiProcess_GenSmoothNormals | aiProcess_SortByPType);
+  if (!scene) {
+    std::string message = importer.GetErrorString();
+    if (message.empty()) message = "Assimp could not read it";
+    throw_input_error(where, "cannot read mesh file '" + label + "': " + message);
+  }
+  return MeshFileReader(file, *scene, where).read();
+}
+
+}  // namespace limner

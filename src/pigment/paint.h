@@ -1,0 +1,26 @@
+// A paint: absorption K and scattering S per unit thickness, per linear RGB
+// channel, as in Curtis et al. 1997 §5 — either given directly or recovered
+// from how the paint looks over white and over black.
+#pragma once
+
+#include "core/color.h"
+#include "core/error.h"
+
+#include <string>
+
+namespace limner {
+
+struct Paint {
+  std::string name;
+  Rgb K = Rgb::Zero();  // absorption, ≥ 0
+  Rgb S = Rgb::Zero();  // scattering, ≥ 0
+};
+
+// Curtis' inversion (§5): the K, S whose layer of unit thickness has colour
+// `over_white` (R_w) over white paper and `over_black` (R_b) over black, linear.
+// Needs 0 < R_b < R_w < 1 in every channel; otherwise throws a BadInput Error
+// at `where` naming the offending channel.
+Paint paint_from_appearance(const std::string& name, const Rgb& over_white, const Rgb& over_black,
+                            const SourceLocation& where);
+
+}  // namespace limner

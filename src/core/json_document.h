@@ -11,6 +11,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace limner {
 
@@ -43,6 +44,11 @@ class JsonDocument {
   // Records that the value at `pointer` (and below) was set by a --set
   // argument, so errors about it name that argument instead of the file.
   void mark_override(const JsonPointer& pointer, const std::string& origin);
+
+  // Keys of the object at `pointer` in the order the file gives them (nlohmann
+  // sorts them); keys added since (by code or --set) follow in sorted order.
+  // Empty when there is no object at `pointer`.
+  std::vector<std::string> keys_in_file_order(const JsonPointer& pointer) const;
 
   // "styles.wc.layers[1].paint" for /styles/wc/layers/1/paint.
   static std::string display_path(const JsonPointer& pointer);

@@ -72,6 +72,7 @@ enable_testing()
 file(GLOB_RECURSE LIMNER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*_test.cpp)
 add_executable(limner_tests ${LIMNER_TEST_SOURCES})
 target_link_libraries(limner_tests PRIVATE limner_lib GTest::gtest GTest::gtest_main)
+target_include_directories(limner_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_compile_definitions(limner_tests PRIVATE
   LIMNER_BINARY="$<TARGET_FILE:limner>" LIMNER_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
 add_dependencies(limner_tests limner)

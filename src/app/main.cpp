@@ -16,7 +16,6 @@ int main(int argc, char** argv) {
       "  limner render model.gltf --size 1920x1080 --spp 16\n"
       "  limner info scene.json\n"
       "Run 'limner COMMAND --help' for a command's options. Scene format: docs/scene-format.md");
-  std::vector<std::pair<CLI::App*, std::function<int()>>> commands;
   auto render_run = limner::app::add_render_command(app);
   auto info_run = limner::app::add_info_command(app);
   try {
@@ -28,8 +27,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return 2;  // usage errors are bad input
+    // Usage errors are bad input: exit 2, in the same "error:" form as every other error.
+    std::cerr << "limner: error: " << e.what() << "\nRun 'limner --help' or 'limner COMMAND --help' for usage.\n";
+    return 2;
   }
   try {
     if (app.got_subcommand("render")) return render_run();

@@ -36,6 +36,7 @@ Mat4f rotation_xyz_degrees(const Vec3f& degrees_xyz) {
 }
 
 Mat4f read_transform(const Parameters& object) {
+  object.accept("transform");
   if (!object.has("transform")) return Mat4f::Identity();
   const Json& value = object.get_json("transform");
   const SourceLocation where = object.location("transform");
@@ -60,6 +61,7 @@ Mat4f read_transform(const Parameters& object) {
   const Vec3f translate = transform.get_vec3("translate", Vec3f::Zero());
   const Vec3f rotate = transform.get_vec3("rotate", Vec3f::Zero());
   Vec3f scale = Vec3f::Ones();
+  transform.accept("scale");
   if (transform.has("scale")) {
     if (transform.get_json("scale").is_number())
       scale = Vec3f::Constant(transform.get_float("scale", 1.0f));
@@ -255,6 +257,8 @@ SceneDesc load_scene_document(std::shared_ptr<JsonDocument> document, const std:
   scene.document = document;
   scene.source = document->file_label();
   const Parameters root(document, JsonPointer());
+  // Optional top-level blocks are known keys even when absent, for "did you mean".
+  for (const char* key : {"render", "camera", "lights", "objects", "styles", "paints", "import", "animation"}) root.accept(key);
   read_render_settings(root, scene.render);
 
   MeshFileCache files;

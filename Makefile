@@ -28,7 +28,10 @@ test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 bench: build
-	./$(BUILD)/limner_bench
+	@for b in $(BUILD)/limner_bench_*; do echo "== $$b"; $$b || exit 1; done
+
+gallery: build
+	bash scripts/render-gallery.sh $(BUILD)/limner out/gallery
 
 clean:
 	rm -rf $(BUILD) out

@@ -216,6 +216,8 @@ ImageBuffer render_image(const RenderScene& scene, const RenderOptions& options,
   const PixelSampler sampler(settings.spp, settings.seed, options.frame, settings.filter, settings.filter_radius);
   std::atomic<uint64_t> camera_rays{0}, shadow_rays{0};
   const int channel_count = film.channel_count();
+  std::vector<int> aov_size_of_object;  // the look's AOV float count, per object (no map lookup per sample)
+  for (const RenderObject& object : scene.objects()) aov_size_of_object.push_back(layout.look_aov_sizes.at(object.look));
 
   for_each_tile(scene, options, [&](int x0, int y0, int x1, int y1) {
     ShadingPoint point;
@@ -236,7 +238,7 @@ ImageBuffer render_image(const RenderScene& scene, const RenderOptions& options,
           const Vec3f Ng_facing = make_shading_point(scene, ray, hit, options.frame, point);
           tile_shadow_rays += sample_lights(scene, point.P, Ng_facing, lights);
           const Look& look = *scene.objects()[hit.instance].look;
-          result.aov.assign(layout.look_aov_sizes.at(&look), 0.0f);
+          result.aov.assign(aov_size_of_object[hit.instance], 0.0f);
           look.shade(point, lights, result);
           const float coverage = clamp01(result.stack.coverage);
           const Rgb color = composite(result.stack, settings.paper);

@@ -15,9 +15,12 @@ int main(int argc, char** argv) {
       "  limner render scene.json -o shot.exr --aov N,Z\n"
       "  limner render model.gltf --size 1920x1080 --spp 16\n"
       "  limner info scene.json\n"
+      "  limner render shot.json --frames 1-48 -o frames/shot.####.png\n"
+      "  limner submit slurm shot.json --frames 1-240 --chunk 10 -o frames/shot.####.exr\n"
       "Run 'limner COMMAND --help' for a command's options. Scene format: docs/scene-format.md");
   auto render_run = limner::app::add_render_command(app);
   auto info_run = limner::app::add_info_command(app);
+  auto submit_run = limner::app::add_submit_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -34,6 +37,7 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("render")) return render_run();
     if (app.got_subcommand("info")) return info_run();
+    if (app.got_subcommand("submit")) return submit_run();
   } catch (const std::exception& error) {
     return limner::app::report_failure(error);
   }

@@ -1,120 +1,284 @@
+// `limner render`: one image, a frame sequence, a farm task's chunk of one,
+// or a video. Every frame is loaded from a copy of the scene document with
+// the animation evaluated at that frame, built into a RenderScene (the
+// view-independent preparation of its meshes comes from process-wide caches
+// after the first frame), rendered and written atomically.
 #include "app/commands.h"
-#include "app/scene_arguments.h"
+#include "app/render_arguments.h"
 
+#include "io/frame_list.h"
+#include "io/frame_path_pattern.h"
 #include "io/image_writer.h"
 #include "io/progress.h"
+#include "io/video_encoder.h"
+#include "look/surface_preparation.h"
+#include "render/render_mesh_cache.h"
 #include "render/renderer.h"
+#include "scene/scene_loader.h"
 
 #include <tbb/global_control.h>
 
-#include <cstdio>
+#include <atomic>
+#include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <sstream>
-#include <unistd.h>
 
 namespace limner::app {
 
 namespace {
 
-struct RenderArguments {
-  SceneArguments scene;
-  std::string output;
-  std::string size;
-  std::optional<int> spp;
-  std::optional<long long> seed;
-  int threads = 0;
-  std::string look;
-  std::string aovs;
-  bool quiet = false;
-  std::string progress = "auto";
-};
-
-std::vector<std::string> split_list(const std::string& text) {
-  std::vector<std::string> items;
-  std::stringstream stream(text);
-  std::string item;
-  while (std::getline(stream, item, ','))
-    if (!item.empty()) items.push_back(item);
-  return items;
-}
+namespace fs = std::filesystem;
 
 std::string default_output(const SceneArguments& scene) {
   if (scene.scene.empty()) return "demo.png";
-  return std::filesystem::path(scene.scene).stem().string() + ".png";
+  return fs::path(scene.scene).stem().string() + ".png";
 }
 
-int run_render(const RenderArguments& arguments) {
-  std::vector<std::string> extra;
-  if (!arguments.size.empty()) {
-    int width = 0, height = 0;
-    char trailing = 0;
-    if (std::sscanf(arguments.size.c_str(), "%dx%d%c", &width, &height, &trailing) != 2)
-      throw_input_error(SourceLocation{"--size " + arguments.size}, "--size must be WIDTHxHEIGHT, e.g. 1920x1080");
-    extra.push_back("render.width=" + std::to_string(width));
-    extra.push_back("render.height=" + std::to_string(height));
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The farm task's chunk index: --index, else SLURM_ARRAY_TASK_ID (a Slurm
+// job array), else JOB_COMPLETION_INDEX (a Kubernetes Indexed Job).
+std::optional<long long> chunk_index(const RenderArguments& arguments, SourceLocation& where) {
+  if (arguments.index) {
+    where = SourceLocation{"--index " + std::to_string(*arguments.index)};
+    return arguments.index;
   }
-  if (arguments.spp) extra.push_back("render.spp=" + std::to_string(*arguments.spp));
-  if (arguments.seed) extra.push_back("render.seed=" + std::to_string(*arguments.seed));
-  if (arguments.threads < 0) throw_input_error(SourceLocation{"--threads"}, "--threads must be 0 (all cores) or more");
+  for (const char* variable : {"SLURM_ARRAY_TASK_ID", "JOB_COMPLETION_INDEX"}) {
+    const char* value = std::getenv(variable);
+    if (!value || !*value) continue;
+    where = SourceLocation{std::string(variable) + "=" + value};
+    char* end = nullptr;
+    const long long index = std::strtoll(value, &end, 10);
+    if (*end != '\0') throw_input_error(where, std::string(variable) + " must be a chunk index (0, 1, 2…)");
+    return index;
+  }
+  return std::nullopt;
+}
+
+// Where the time of a sequence went, and how often its meshes were prepared.
+struct SequenceStats {
+  int rendered = 0;
+  int skipped = 0;
+  double load = 0.0, prepare = 0.0, render = 0.0, write = 0.0, encode = 0.0;
+  std::map<const TriangleMesh*, std::string> mesh_sources;  // control mesh → its source, as the scene names it
+  std::map<const TriangleMesh*, int> frames_using;          // control mesh → frames it was rendered in
+
+  void count_meshes(const SceneDesc& scene) {
+    std::set<const TriangleMesh*> in_frame;
+    for (const ObjectDesc& object : scene.objects) {
+      mesh_sources.emplace(object.mesh.get(), object.mesh_source);
+      in_frame.insert(object.mesh.get());
+    }
+    for (const TriangleMesh* mesh : in_frame) ++frames_using[mesh];
+  }
+
+  void print(std::ostream& out, double total_seconds) const {
+    out << "limner: stats: " << rendered << (rendered == 1 ? " frame" : " frames") << " rendered, " << skipped
+        << " skipped, " << format_duration(total_seconds) << " in all\n";
+    out << "  time: load " << format_duration(load) << " (scene read and animated), prepare " << format_duration(prepare)
+        << " (subdivision, ray-tracing structure, looks' preparation), render " << format_duration(render)
+        << ", write " << format_duration(write);
+    if (encode > 0.0) out << ", encode " << format_duration(encode);
+    out << "\n";
+    for (const RenderMeshCacheEntry& entry : render_mesh_cache_stats()) {
+      const auto source = mesh_sources.find(entry.control);
+      if (source == mesh_sources.end()) continue;
+      const auto frames = frames_using.find(entry.control);
+      out << "  mesh " << source->second << " (" << entry.name << "), subdivision level " << entry.level << ": ";
+      if (entry.level == 0) out << "used as given";
+      else out << "subdivided " << entry.subdivisions << (entry.subdivisions == 1 ? " time" : " times");
+      out << ", in " << (frames == frames_using.end() ? 0 : frames->second) << " of " << rendered << " frames\n";
+    }
+    const SurfaceCacheStats surfaces = surface_cache_stats();
+    out << "  surface preparation (curvature, direction fields, LIC textures): " << surfaces.surface_misses
+        << " prepared, " << surfaces.surface_hits << " reused; " << surfaces.textures_built << " LIC textures built\n";
+  }
+};
+
+// Forwards the renderer's pixel counts to a progress reporter in thousandths of a frame.
+class FrameProgress {
+ public:
+  static constexpr int64_t kUnitsPerFrame = 1000;
+  FrameProgress(ProgressReporter& reporter, int64_t pixels) : reporter_(reporter), pixels_(std::max<int64_t>(pixels, 1)) {}
+  void advance(int64_t pixels) {
+    const int64_t done = done_.fetch_add(pixels) + pixels;
+    const int64_t units = std::min(kUnitsPerFrame, done * kUnitsPerFrame / pixels_);
+    int64_t reported = reported_.load();
+    while (units > reported && !reported_.compare_exchange_weak(reported, units)) {
+    }
+    if (units > reported) reporter_.advance(units - reported);
+  }
+  // The rest of the frame's units (a frame always counts whole once done).
+  void finish() { advance(pixels_); }
+
+ private:
+  ProgressReporter& reporter_;
+  int64_t pixels_;
+  std::atomic<int64_t> done_{0};
+  std::atomic<int64_t> reported_{0};
+};
+
+int run_render(const RenderArguments& arguments) {
+  const auto job_start = std::chrono::steady_clock::now();
+  const std::vector<std::string> extra = option_overrides(arguments);
+  std::vector<std::string> overrides = arguments.scene.sets;
+  overrides.insert(overrides.end(), extra.begin(), extra.end());
 
   const ProgressMode requested = parse_progress_mode(arguments.progress, SourceLocation{"--progress " + arguments.progress});
-  const std::filesystem::path output = arguments.output.empty() ? default_output(arguments.scene) : arguments.output;
-  const SourceLocation output_where{"-o " + output.string()};
-  const ImageFormat format = image_format_for(output, output_where);
+  const std::string output_text = arguments.output.empty() ? default_output(arguments.scene) : arguments.output;
+  const SourceLocation output_where{"-o " + output_text};
+  const bool video = is_video_path(output_text);
   const std::vector<std::string> aovs = split_list(arguments.aovs);
-  if (!aovs.empty() && format != ImageFormat::Exr)
-    throw_input_error(SourceLocation{"--aov " + arguments.aovs}, "AOVs are written as layers of an OpenEXR file: use -o NAME.exr");
+  check_look_name(arguments.look);
+
+  // Everything that can be checked without rendering is checked first.
+  fs::path ffmpeg;
+  if (video) {
+    if (arguments.skip_existing || arguments.chunk || arguments.index)
+      throw_input_error(output_where, "a video is encoded from all its frames in one run: for a resumable or farmed "
+                                      "render write an image sequence (-o frames/shot.####.png) and encode it afterwards");
+    if (!aovs.empty())
+      throw_input_error(SourceLocation{"--aov " + arguments.aovs}, "AOVs are written as layers of OpenEXR files: use -o NAME.####.exr");
+    ffmpeg = require_ffmpeg(output_where);
+  }
+  const FramePathPattern pattern(video ? std::string("frame.png") : output_text, output_where);
+  if (!video) {
+    const ImageFormat format = image_format_for(pattern.path_for(0), output_where);
+    if (!aovs.empty() && format != ImageFormat::Exr)
+      throw_input_error(SourceLocation{"--aov " + arguments.aovs}, "AOVs are written as layers of an OpenEXR file: use -o NAME.exr");
+  }
+
+  const std::shared_ptr<JsonDocument> base =
+      arguments.scene.scene.empty() ? demo_scene_document() : read_scene_document(arguments.scene.scene);
+  const Animation animation = read_scene_animation(*base, overrides);
+
+  std::vector<int> frames;
+  if (!arguments.frames.empty()) {
+    frames = parse_frame_list(arguments.frames, SourceLocation{"--frames " + arguments.frames});
+  } else if (video) {
+    for (int frame = animation.first_frame; frame <= animation.last_frame; ++frame) frames.push_back(frame);
+  } else {
+    frames.push_back(animation.first_frame);
+  }
+  SourceLocation index_where{"--index"};
+  const std::optional<long long> index = arguments.chunk ? chunk_index(arguments, index_where) : arguments.index;
+  if (arguments.chunk || arguments.index) {
+    if (!arguments.chunk) throw_input_error(SourceLocation{"--index"}, "--index needs --chunk N (frames per chunk)");
+    if (!index)
+      throw_input_error(SourceLocation{"--chunk " + std::to_string(*arguments.chunk)},
+                        "--chunk needs the chunk's index: --index I, or SLURM_ARRAY_TASK_ID / JOB_COMPLETION_INDEX "
+                        "in the environment");
+    frames = chunk_of(frames, *index, *arguments.chunk, index_where);
+  }
+  if (!video && frames.size() > 1 && !pattern.has_frame_number())
+    throw_input_error(output_where, "a sequence of " + std::to_string(frames.size()) +
+                                        " frames needs the frame number in the output name: write it as a run of '#' "
+                                        "(shot.####.png) or %04d");
+  if (video) check_video_output_path(output_text, output_where);
+  else check_output_path(pattern.path_for(frames.front()), output_where);
+
+  std::unique_ptr<VideoFrameFolder> video_frames;
+  if (video) video_frames = std::make_unique<VideoFrameFolder>(output_text);
+  auto frame_path = [&](size_t position) {
+    return video ? video_frames->frame_path(int(position)) : pattern.path_for(frames[position]);
+  };
+  std::vector<size_t> to_render;
+  SequenceStats stats;
+  for (size_t i = 0; i < frames.size(); ++i) {
+    std::error_code error;
+    if (arguments.skip_existing && fs::exists(frame_path(i), error)) ++stats.skipped;
+    else to_render.push_back(i);
+  }
 
   std::unique_ptr<tbb::global_control> thread_limit;
   if (arguments.threads > 0)
     thread_limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, arguments.threads);
-
-  const SceneDesc scene = load_scene(arguments.scene, extra);
-  check_output_path(output, output_where);
+  const std::string label = frames.size() == 1 && !video ? "rendering " + pattern.path_for(frames.front()).filename().string()
+                                                         : "rendering " + std::to_string(to_render.size()) + " frames";
+  ProgressReporter progress(arguments.quiet ? ProgressMode::None : requested,
+                            int64_t(to_render.size()) * FrameProgress::kUnitsPerFrame, label);
   RenderSceneOptions scene_options;
   scene_options.look_override = arguments.look;
-  if (!arguments.look.empty()) {
-    const auto names = look_names();
-    if (std::find(names.begin(), names.end(), arguments.look) == names.end()) {
-      std::string message = "unknown look '" + arguments.look + "' (looks:";
-      for (const std::string& name : names) message += " " + name;
-      throw_input_error(SourceLocation{"--look " + arguments.look}, message + ")");
+
+  bool aovs_checked = false;
+  for (const size_t position : to_render) {
+    const int frame = frames[position];
+    const fs::path path = frame_path(position);
+    auto start = std::chrono::steady_clock::now();
+    const SceneDesc scene = load_scene_document(std::make_shared<JsonDocument>(*base), overrides, double(frame));
+    stats.load += seconds_since(start);
+    stats.count_meshes(scene);
+
+    start = std::chrono::steady_clock::now();
+    const RenderScene render_scene(scene, scene_options);
+    if (!aovs_checked) check_aov_names(render_scene, aovs, SourceLocation{"--aov " + arguments.aovs});
+    aovs_checked = true;
+    stats.prepare += seconds_since(start);
+
+    const RenderSettings& settings = scene.render;
+    FrameProgress frame_progress(progress, int64_t(settings.width) * settings.height);
+    RenderOptions options;
+    options.threads = arguments.threads;
+    options.frame = animation.sample_frame(frame);
+    options.aovs = video ? std::vector<std::string>{} : aovs;
+    options.on_progress = [&frame_progress](int64_t pixels) { frame_progress.advance(pixels); };
+    RenderStats render_stats;
+    start = std::chrono::steady_clock::now();
+    const ImageBuffer image = render_image(render_scene, options, &render_stats);
+    frame_progress.finish();
+    stats.render += seconds_since(start);
+
+    start = std::chrono::steady_clock::now();
+    WriteOptions write_options;
+    write_options.background = settings.background;
+    write_options.metadata["limner:scene"] = scene.source;
+    write_options.metadata["limner:spp"] = std::to_string(settings.spp);
+    write_options.metadata["limner:seed"] = std::to_string(settings.seed);
+    write_options.metadata["limner:frame"] = std::to_string(frame);
+    write_image(path, image, write_options);
+    stats.write += seconds_since(start);
+    ++stats.rendered;
+
+    if (!arguments.quiet) {
+      const double rays = double(render_stats.camera_rays + render_stats.shadow_rays);
+      std::ostringstream summary;
+      summary.precision(3);
+      summary << "limner: wrote " << (video ? "frame " + std::to_string(frame) + " of " + output_text : path.string());
+      if (!video && frames.size() > 1) summary << " (frame " << frame << ")";
+      summary << ": " << settings.width << "x" << settings.height << ", " << settings.spp << " spp, "
+              << format_duration(render_stats.seconds) << ", "
+              << (render_stats.seconds > 0 ? rays / render_stats.seconds / 1e6 : 0.0) << " Mrays/s ("
+              << render_stats.camera_rays << " camera + " << render_stats.shadow_rays << " shadow rays)";
+      // A bar owns its line until it finishes; per-frame lines would break it.
+      if (progress.mode() != ProgressMode::Bar || to_render.size() == 1) std::cerr << summary.str() << "\n";
     }
   }
-  const RenderScene render_scene(scene, scene_options);
-  check_aov_names(render_scene, aovs, SourceLocation{"--aov " + arguments.aovs});
-
-  const RenderSettings& settings = scene.render;
-  ProgressReporter progress(arguments.quiet ? ProgressMode::None : requested,
-                            int64_t(settings.width) * settings.height, "rendering " + output.filename().string());
-  RenderOptions options;
-  options.threads = arguments.threads;
-  options.aovs = aovs;
-  options.on_progress = [&progress](int64_t pixels) { progress.advance(pixels); };
-  RenderStats stats;
-  const ImageBuffer image = render_image(render_scene, options, &stats);
   progress.finish();
 
-  WriteOptions write_options;
-  write_options.background = settings.background;
-  write_options.metadata["limner:scene"] = scene.source;
-  write_options.metadata["limner:spp"] = std::to_string(settings.spp);
-  write_options.metadata["limner:seed"] = std::to_string(settings.seed);
-  write_image(output, image, write_options);
-
-  if (!arguments.quiet) {
-    const double rays = double(stats.camera_rays + stats.shadow_rays);
-    std::ostringstream summary;
-    summary.precision(3);
-    summary << "limner: wrote " << output.string() << ": " << settings.width << "x" << settings.height << ", "
-            << settings.spp << " spp, " << format_duration(stats.seconds) << ", "
-            << (stats.seconds > 0 ? rays / stats.seconds / 1e6 : 0.0) << " Mrays/s (" << stats.camera_rays
-            << " camera + " << stats.shadow_rays << " shadow rays)";
-    std::cerr << summary.str() << "\n";
+  if (video) {
+    const auto start = std::chrono::steady_clock::now();
+    VideoOptions video_options;
+    video_options.fps = animation.fps;
+    const SceneDesc first = load_scene_document(std::make_shared<JsonDocument>(*base), overrides, double(frames.front()));
+    video_options.pad_color = first.render.background;
+    encode_video(ffmpeg, *video_frames, int(frames.size()), output_text, video_options);
+    stats.encode = seconds_since(start);
+    if (!arguments.quiet)
+      std::cerr << "limner: wrote " << output_text << ": " << frames.size() << " frames at " << animation.fps
+                << " fps (H.264, yuv420p)\n";
   }
+  if (!arguments.quiet && stats.skipped > 0)
+    std::cerr << "limner: skipped " << stats.skipped << (stats.skipped == 1 ? " frame" : " frames")
+              << " already written (--skip-existing)\n";
+  if (arguments.stats) stats.print(std::cerr, seconds_since(job_start));
   return 0;
 }
 
@@ -122,23 +286,28 @@ int run_render(const RenderArguments& arguments) {
 
 std::function<int()> add_render_command(CLI::App& app) {
   auto arguments = std::make_shared<RenderArguments>();
-  CLI::App* command = app.add_subcommand("render", "Render a scene to an image (PNG, EXR with AOVs, TIFF).");
-  add_scene_arguments(*command, arguments->scene);
+  CLI::App* command = app.add_subcommand("render", "Render a scene to an image, a frame sequence or a video.");
+  add_image_options(*command, *arguments);
   command->add_option("-o,--output", arguments->output,
-                      "Output image; the format follows the extension: .png (8-bit sRGB + alpha), .exr (linear,\n"
-                      "multi-layer with AOVs), .tif (16-bit sRGB). Default: SCENE-NAME.png in the current folder.");
-  command->add_option("--size", arguments->size, "Image size, e.g. 1920x1080 (sets render.width and render.height).")
-      ->type_name("WxH");
-  command->add_option("--spp", arguments->spp, "Samples per pixel (sets render.spp).")->type_name("N");
-  command->add_option("--seed", arguments->seed, "Sample seed (sets render.seed).")->type_name("N");
-  command->add_option("--threads", arguments->threads, "Worker threads; 0 = all cores. The image is identical for any value.")
+                      "Output; the format follows the extension: .png (8-bit sRGB + alpha), .exr (linear,\n"
+                      "multi-layer with AOVs), .tif (16-bit sRGB), .mp4 (H.264 video through ffmpeg).\n"
+                      "For a sequence each run of '#' is the frame number zero-padded to its length\n"
+                      "(shot.####.exr), as is printf's %04d. Default: SCENE-NAME.png in the current folder.");
+  command->add_option("--frames", arguments->frames,
+                      "Frames to render: 1-48, 1,3,5-9, 1001-1100x4 (every 4th). Default: the scene's first frame;\n"
+                      "for a video, every frame of the scene's animation.frames.")
+      ->type_name("SPEC");
+  command->add_flag("--skip-existing", arguments->skip_existing,
+                    "Skip frames whose file already exists, so an interrupted job resumes (frames are written\n"
+                    "atomically: a file that exists is whole).");
+  command->add_option("--chunk", arguments->chunk, "Render only one chunk of N frames of --frames (for render farms).")
       ->type_name("N");
-  command->add_option("--look", arguments->look, "Render every object with this look (phong, ...), ignoring its style's look.")
-      ->type_name("NAME");
-  command->add_option("--aov", arguments->aovs,
-                      "Comma-separated AOVs to add as EXR layers: N (normal), P (position), Z (camera distance), uv,\n"
-                      "objectid, and each look's own (see docs).")
-      ->type_name("LIST");
+  command->add_option("--index", arguments->index,
+                      "The chunk to render, 0-based: chunk I is elements [I*N, I*N+N) of the --frames list.\n"
+                      "Default: $SLURM_ARRAY_TASK_ID, else $JOB_COMPLETION_INDEX (Kubernetes Indexed Jobs).")
+      ->type_name("I");
+  command->add_flag("--stats", arguments->stats,
+                    "Report where the time went (load, prepare, render, write) and how often each mesh was prepared.");
   command->add_flag("-q,--quiet", arguments->quiet, "Print nothing but errors.");
   command->add_option("--progress", arguments->progress,
                       "auto (a bar on a terminal, ALF_PROGRESS lines when stdout is not a terminal), bar, alf, none.")
@@ -149,7 +318,11 @@ std::function<int()> add_render_command(CLI::App& app) {
       "  limner render scene.json --size 1920x1080 --spp 16 -o shot.png\n"
       "  limner render scene.json -o shot.exr --aov N,Z,objectid\n"
       "  limner render scene.json --set objects.0.transform.rotate=[0,45,0] --set render.paper=#fffaf0\n"
-      "Exit codes: 0 done, 2 bad input or usage (nothing written), 1 a failure while rendering.");
+      "  limner render shot.json --frames 1-48 -o frames/shot.####.png --skip-existing\n"
+      "  limner render shot.json --frames 1001-1100 --chunk 10 --index 3 -o frames/shot.####.exr\n"
+      "  limner render shot.json -o film.mp4\n"
+      "Exit codes: 0 done, 2 bad input or usage (nothing written; retrying cannot help), 1 a failure while\n"
+      "rendering (worth retrying). Animation and sequences: docs/animation.md; render farms: docs/farm.md");
   return [arguments] { return run_render(*arguments); };
 }
 

@@ -1,6 +1,6 @@
 #include "render/render_scene.h"
 
-#include "geometry/loop_subdivision.h"
+#include "render/render_mesh_cache.h"
 
 #include <tbb/parallel_for.h>
 
@@ -77,7 +77,8 @@ RenderScene::RenderScene(const SceneDesc& scene, const RenderSceneOptions& optio
   for (const ObjectDesc& object : scene.objects) originals[object.mesh.get()] = object.mesh;
   tbb::parallel_for(size_t(0), keys.size(), [&](size_t k) {
     const auto& [mesh, level] = keys[k];
-    made[k] = level == 0 ? originals[mesh] : std::make_shared<const TriangleMesh>(loop_subdivide(*mesh, level));
+    // Cached process-wide: the next frame of an animation reuses the subdivision.
+    made[k] = subdivided_render_mesh(originals[mesh], level);
   });
   for (size_t k = 0; k < keys.size(); ++k) render_meshes[keys[k]] = made[k];
 

@@ -20,6 +20,7 @@
 #include <cstring>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <utility>
 
 namespace limner {
@@ -86,6 +87,50 @@ struct Frame {
   Vec3d origin, right, up, forward;
 };
 
+// Empty for a degenerate (zero-scale or non-finite) matrix.
+std::optional<Frame> orthonormal_frame(const Mat4d& node_to_world) {
+  const Vec3d backward = node_to_world.block<3, 1>(0, 2);
+  const Vec3d y_axis = node_to_world.block<3, 1>(0, 1);
+  const double z_length = backward.norm();
+  if (!(z_length > 0.0) || !node_to_world.allFinite()) return std::nullopt;
+  const Vec3d z = backward / z_length;
+  const Vec3d y_rejected = y_axis - y_axis.dot(z) * z;
+  const double y_length = y_rejected.norm();
+  if (!(y_length > 1e-12 * y_axis.norm())) return std::nullopt;
+  Frame frame;
+  frame.origin = node_to_world.block<3, 1>(0, 3);
+  frame.forward = -z;
+  frame.up = y_rejected / y_length;
+  frame.right = frame.up.cross(z);
+  return frame;
+}
+
+void place_camera(CameraDesc& camera, const Frame& frame) {
+  Mat4d camera_to_world = Mat4d::Identity();
+  camera_to_world.block<3, 1>(0, 0) = frame.right;
+  camera_to_world.block<3, 1>(0, 1) = frame.up;
+  camera_to_world.block<3, 1>(0, 2) = -frame.forward;
+  camera_to_world.block<3, 1>(0, 3) = frame.origin;
+  camera.camera_to_world = camera_to_world.cast<float>();
+  camera.position = frame.origin.cast<float>();
+  camera.look_at = (frame.origin + frame.forward).cast<float>();
+  camera.up = frame.up.cast<float>();
+}
+
+void place_light(LightDesc& light, const Frame& frame) {
+  light.position = frame.origin.cast<float>();
+  light.direction = frame.forward.cast<float>();
+}
+
+GltfInterpolation sampler_interpolation(const std::string& text, bool* known) {
+  *known = true;
+  if (text.empty() || text == "LINEAR") return GltfInterpolation::Linear;
+  if (text == "STEP") return GltfInterpolation::Step;
+  if (text == "CUBICSPLINE") return GltfInterpolation::CubicSpline;
+  *known = false;
+  return GltfInterpolation::Linear;
+}
+
 class GltfReader {
  public:
   GltfReader(const std::filesystem::path& file, const tinygltf::Model& model, const SourceLocation& where)
@@ -108,7 +153,9 @@ class GltfReader {
         if (!is_child[i]) roots.push_back(int(i));
     }
     on_path_.assign(model_.nodes.size(), false);
+    parents_.assign(model_.nodes.size(), -1);
     for (int root : roots) visit(root, Mat4d::Identity());
+    if (!model_.animations.empty()) read_animations();
     return std::move(scene_);
   }
 
@@ -124,6 +171,8 @@ class GltfReader {
     on_path_[node_index] = true;
     const tinygltf::Node& node = model_.nodes[node_index];
     const Mat4d node_to_world = parent_to_world * node_local_matrix(node);
+    for (int child : node.children)
+      if (child >= 0 && child < int(model_.nodes.size())) parents_[child] = node_index;
     if (node.mesh >= 0) add_mesh_instance(node_index, node_to_world);
     if (node.camera >= 0) add_camera(node_index, node_to_world);
     if (const int light = node_light(node); light >= 0) add_light(node_index, light, node_to_world);
@@ -156,6 +205,7 @@ class GltfReader {
       object.transform = node_to_world.cast<float>();
       object.where = where_;
       scene_.objects.push_back(std::move(object));
+      scene_.object_nodes.push_back(node_index);
     }
   }
 
@@ -343,20 +393,9 @@ class GltfReader {
   // ---- cameras and lights ------------------------------------------------
 
   Frame frame_of(int node_index, const Mat4d& node_to_world) const {
-    const Vec3d backward = node_to_world.block<3, 1>(0, 2);
-    const Vec3d y_axis = node_to_world.block<3, 1>(0, 1);
-    const double z_length = backward.norm();
-    const Vec3d z = backward / z_length;
-    const Vec3d y_rejected = y_axis - y_axis.dot(z) * z;
-    const double y_length = y_rejected.norm();
-    if (!(z_length > 0.0) || !(y_length > 1e-12 * y_axis.norm()) || !node_to_world.allFinite())
-      fail(node_label(node_index) + " has a degenerate transform (zero scale)");
-    Frame frame;
-    frame.origin = node_to_world.block<3, 1>(0, 3);
-    frame.forward = -z;
-    frame.up = y_rejected / y_length;
-    frame.right = frame.up.cross(z);
-    return frame;
+    const std::optional<Frame> frame = orthonormal_frame(node_to_world);
+    if (!frame) fail(node_label(node_index) + " has a degenerate transform (zero scale)");
+    return *frame;
   }
 
   void add_camera(int node_index, const Mat4d& node_to_world) {
@@ -382,17 +421,9 @@ class GltfReader {
     } else {
       fail("camera '" + camera.name + "' has unknown type '" + source.type + "'");
     }
-    const Frame frame = frame_of(node_index, node_to_world);
-    Mat4d camera_to_world = Mat4d::Identity();
-    camera_to_world.block<3, 1>(0, 0) = frame.right;
-    camera_to_world.block<3, 1>(0, 1) = frame.up;
-    camera_to_world.block<3, 1>(0, 2) = -frame.forward;
-    camera_to_world.block<3, 1>(0, 3) = frame.origin;
-    camera.camera_to_world = camera_to_world.cast<float>();
-    camera.position = frame.origin.cast<float>();
-    camera.look_at = (frame.origin + frame.forward).cast<float>();
-    camera.up = frame.up.cast<float>();
+    place_camera(camera, frame_of(node_index, node_to_world));
     scene_.cameras.push_back(std::move(camera));
+    scene_.camera_nodes.push_back(node_index);
   }
 
   // KHR_lights_punctual puts the light on a node as extensions.KHR_lights_punctual.light.
@@ -413,9 +444,7 @@ class GltfReader {
     if (source.color.size() == 3)
       light.color = Rgb(float(source.color[0]), float(source.color[1]), float(source.color[2]));
     light.intensity = float(source.intensity);
-    const Frame frame = frame_of(node_index, node_to_world);
-    light.position = frame.origin.cast<float>();
-    light.direction = frame.forward.cast<float>();
+    place_light(light, frame_of(node_index, node_to_world));
     if (source.type == "directional") {
       light.type = LightType::Directional;
     } else if (source.type == "point") {
@@ -428,6 +457,62 @@ class GltfReader {
       fail("light '" + light.name + "' has unknown type '" + source.type + "'");
     }
     scene_.lights.push_back(std::move(light));
+    scene_.light_nodes.push_back(node_index);
+  }
+
+  // ---- animation ----------------------------------------------------------
+
+  void read_animations() {
+    std::vector<GltfNodePose> rest(model_.nodes.size());
+    for (size_t n = 0; n < model_.nodes.size(); ++n) {
+      const tinygltf::Node& node = model_.nodes[n];
+      GltfNodePose& pose = rest[n];
+      if (node.matrix.size() == 16) {
+        pose.matrix = Eigen::Map<const Mat4d>(node.matrix.data());
+        continue;
+      }
+      if (node.translation.size() == 3) pose.translation = Vec3d(node.translation[0], node.translation[1], node.translation[2]);
+      if (node.rotation.size() == 4)
+        pose.rotation = Eigen::Quaterniond(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
+      if (node.scale.size() == 3) pose.scale = Vec3d(node.scale[0], node.scale[1], node.scale[2]);
+    }
+    std::vector<GltfNodeChannels> channels(model_.nodes.size());
+    bool any = false;
+    for (size_t a = 0; a < model_.animations.size(); ++a) {
+      const tinygltf::Animation& animation = model_.animations[a];
+      const std::string what = "animation " + (animation.name.empty() ? std::to_string(a) : "'" + animation.name + "'");
+      for (size_t c = 0; c < animation.channels.size(); ++c) {
+        const tinygltf::AnimationChannel& channel = animation.channels[c];
+        const std::string channel_what = what + " channel " + std::to_string(c);
+        const std::string& path = channel.target_path;
+        if (path != "translation" && path != "rotation" && path != "scale") continue;  // morph weights, extensions
+        if (channel.target_node < 0) continue;  // targets given by an extension
+        if (channel.target_node >= int(model_.nodes.size()))
+          fail(channel_what + " targets node " + std::to_string(channel.target_node) + ", which does not exist");
+        if (channel.sampler < 0 || channel.sampler >= int(animation.samplers.size()))
+          fail(channel_what + " refers to sampler " + std::to_string(channel.sampler) + ", which does not exist");
+        const tinygltf::AnimationSampler& source = animation.samplers[channel.sampler];
+        GltfSampler sampler;
+        bool known = true;
+        sampler.interpolation = sampler_interpolation(source.interpolation, &known);
+        if (!known) fail(channel_what + " has unknown interpolation '" + source.interpolation + "'");
+        sampler.components = path == "rotation" ? 4 : 3;
+        sampler.times = read_accessor(source.input, {TINYGLTF_TYPE_SCALAR}, channel_what + " input");
+        sampler.values = read_accessor(source.output, {path == "rotation" ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3},
+                                       channel_what + " output");
+        for (size_t k = 1; k < sampler.times.size(); ++k)
+          if (!(sampler.times[k] > sampler.times[k - 1])) fail(channel_what + ": key times must increase");
+        const size_t per_key = size_t(sampler.components) * (sampler.interpolation == GltfInterpolation::CubicSpline ? 3 : 1);
+        if (sampler.values.size() != sampler.times.size() * per_key)
+          fail(channel_what + " has " + std::to_string(sampler.values.size() / sampler.components) +
+               " output elements for " + std::to_string(sampler.times.size()) + " key times");
+        if (sampler.times.empty()) continue;
+        GltfNodeChannels& target = channels[channel.target_node];
+        (path == "translation" ? target.translation : path == "rotation" ? target.rotation : target.scale) = std::move(sampler);
+        any = true;
+      }
+    }
+    if (any) scene_.animation = std::make_shared<GltfSceneAnimation>(std::move(rest), parents_, std::move(channels));
   }
 
   std::string label_;
@@ -436,6 +521,7 @@ class GltfReader {
   ImportedScene scene_;
   std::map<std::pair<int, int>, std::shared_ptr<const TriangleMesh>> meshes_;
   std::vector<bool> on_path_;
+  std::vector<int> parents_;
 };
 
 std::string trimmed(std::string text) {
@@ -444,6 +530,28 @@ std::string trimmed(std::string text) {
 }
 
 }  // namespace
+
+ImportedScene imported_scene_at(const ImportedScene& scene, double seconds) {
+  if (!scene.animation) return scene;
+  const GltfSceneAnimation& animation = *scene.animation;
+  ImportedScene posed = scene;
+  for (size_t i = 0; i < posed.objects.size() && i < posed.object_nodes.size(); ++i)
+    if (animation.moves(posed.object_nodes[i]))
+      posed.objects[i].transform = animation.world_at(posed.object_nodes[i], seconds).cast<float>();
+  for (size_t i = 0; i < posed.cameras.size() && i < posed.camera_nodes.size(); ++i) {
+    if (!animation.moves(posed.camera_nodes[i])) continue;
+    const std::optional<Frame> frame = orthonormal_frame(animation.world_at(posed.camera_nodes[i], seconds));
+    if (!frame) throw_input_error(posed.cameras[i].where, "the animated camera '" + posed.cameras[i].name + "' degenerates (zero scale)");
+    place_camera(posed.cameras[i], *frame);
+  }
+  for (size_t i = 0; i < posed.lights.size() && i < posed.light_nodes.size(); ++i) {
+    if (!animation.moves(posed.light_nodes[i])) continue;
+    const std::optional<Frame> frame = orthonormal_frame(animation.world_at(posed.light_nodes[i], seconds));
+    if (!frame) throw_input_error(posed.lights[i].where, "the animated light '" + posed.lights[i].name + "' degenerates (zero scale)");
+    place_light(posed.lights[i], *frame);
+  }
+  return posed;
+}
 
 ImportedScene import_gltf(const std::filesystem::path& file, const SourceLocation& where) {
   tinygltf::TinyGLTF loader;

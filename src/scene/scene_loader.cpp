@@ -1,11 +1,14 @@
 #include "scene/scene_loader.h"
 
+#include "scene/animation.h"
 #include "scene/builtin_meshes.h"
 #include "scene/importer.h"
 
 #include <algorithm>
 #include <cmath>
+#include <list>
 #include <map>
+#include <mutex>
 
 namespace limner {
 
@@ -139,16 +142,76 @@ LightDesc read_light(const Parameters& p) {
   return light;
 }
 
-// Loads mesh files once per scene even if several objects use them.
+// Mesh and glTF files are imported once per process and shared by every
+// scene loaded from then on (each frame of an animation, each re-render), so
+// their meshes keep their identity and everything prepared from them stays
+// cached. A file is imported again when its modification time or size
+// changes; the kImportCacheCapacity most recently used files are kept.
+constexpr size_t kImportCacheCapacity = 32;
+
+class ImportCache {
+ public:
+  std::shared_ptr<const ImportedScene> get(const fs::path& file, const SourceLocation& where) {
+    std::error_code error;
+    const fs::path absolute = fs::absolute(file, error).lexically_normal();
+    const std::string key = (error ? file : absolute).string();
+    Stamp stamp;
+    stamp.time = fs::last_write_time(file, error);
+    stamp.size = error ? 0 : fs::file_size(file, error);
+    std::unique_lock lock(mutex_);
+    for (auto entry = entries_.begin(); entry != entries_.end(); ++entry) {
+      if (entry->key != key) continue;
+      if (entry->stamp == stamp) {
+        entries_.splice(entries_.begin(), entries_, entry);  // most recently used first
+        return entry->scene;
+      }
+      entries_.erase(entry);
+      break;
+    }
+    lock.unlock();
+    // Imported outside the lock: a large file must not hold up other loads.
+    auto scene = std::make_shared<const ImportedScene>(import_file(file, where));
+    lock.lock();
+    entries_.push_front(Entry{key, stamp, scene});
+    while (entries_.size() > kImportCacheCapacity) entries_.pop_back();
+    return scene;
+  }
+
+ private:
+  struct Stamp {
+    fs::file_time_type time{};
+    uintmax_t size = 0;
+    bool operator==(const Stamp&) const = default;
+  };
+  struct Entry {
+    std::string key;
+    Stamp stamp;
+    std::shared_ptr<const ImportedScene> scene;
+  };
+  std::mutex mutex_;
+  std::list<Entry> entries_;
+};
+
+ImportCache& import_cache() {
+  static ImportCache cache;
+  return cache;
+}
+
+// The files of one scene at one moment of its animation.
 class MeshFileCache {
  public:
+  explicit MeshFileCache(double seconds) : seconds_(seconds) {}
   const ImportedScene& get(const fs::path& file, const SourceLocation& where) {
     auto found = files_.find(file.string());
-    if (found == files_.end()) found = files_.emplace(file.string(), import_file(file, where)).first;
+    if (found == files_.end()) {
+      const std::shared_ptr<const ImportedScene> imported = import_cache().get(file, where);
+      found = files_.emplace(file.string(), imported->animation ? imported_scene_at(*imported, seconds_) : *imported).first;
+    }
     return found->second;
   }
 
  private:
+  double seconds_;
   std::map<std::string, ImportedScene> files_;
 };
 
@@ -246,12 +309,21 @@ CameraDesc frame_objects(const std::vector<ObjectDesc>& objects, float fov_degre
   return camera;
 }
 
-SceneDesc load_scene_document(std::shared_ptr<JsonDocument> document, const std::vector<std::string>& overrides) {
+SceneDesc load_scene_document(std::shared_ptr<JsonDocument> document, const std::vector<std::string>& overrides,
+                              std::optional<double> frame) {
   // An empty `render` object lets --set render.width=… work on any scene.
   if (document->root().is_object() && !document->root().contains("render")) document->root()["render"] = Json::object();
   for (const std::string& assignment : overrides) apply_override(*document, assignment);
   if (!document->root().is_object())
     throw_input_error(document->locate(JsonPointer()), "a scene file must hold a JSON object");
+  // The animation is evaluated after --set (which may edit it), and --set is
+  // applied again afterwards, so a value given on the command line wins over a track.
+  const Animation animation = read_animation(document);
+  const double at_frame = frame.value_or(double(animation.first_frame));
+  if (!animation.tracks.empty()) {
+    apply_animation(*document, animation, at_frame);
+    for (const std::string& assignment : overrides) apply_override(*document, assignment);
+  }
 
   SceneDesc scene;
   scene.document = document;
@@ -261,7 +333,8 @@ SceneDesc load_scene_document(std::shared_ptr<JsonDocument> document, const std:
   for (const char* key : {"render", "camera", "lights", "objects", "styles", "paints", "import", "animation"}) root.accept(key);
   read_render_settings(root, scene.render);
 
-  MeshFileCache files;
+  // glTF time 0 is frame 1, as Blender exports it.
+  MeshFileCache files((at_frame - 1.0) / animation.fps);
   std::vector<CameraDesc> imported_cameras;
   if (root.has("import")) {
     const Json& value = root.get_json("import");
@@ -312,17 +385,17 @@ SceneDesc load_scene_document(std::shared_ptr<JsonDocument> document, const std:
   } else {
     scene.camera = frame_objects(scene.objects, 40.0f, float(scene.render.width) / float(scene.render.height));
   }
-  root.accept("animation");  // read by the animation module
+  root.accept("animation");  // read by read_animation above
   root.finish();
   return scene;
 }
 
-SceneDesc load_scene_file(const fs::path& file, const std::vector<std::string>& overrides) {
+std::shared_ptr<JsonDocument> read_scene_document(const fs::path& file) {
   const SourceLocation where{file.string()};
   std::error_code error;
   if (!fs::exists(file, error)) throw_input_error(where, "cannot read scene '" + file.string() + "': no such file");
   if (fs::is_directory(file, error)) throw_input_error(where, "cannot read scene '" + file.string() + "': it is a folder");
-  if (is_json(file)) return load_scene_document(JsonDocument::parse_file(file), overrides);
+  if (is_json(file)) return JsonDocument::parse_file(file);
   // A glTF or mesh file: a scene of just that file, framed automatically when it has no camera.
   Json scene = Json::object();
   scene["render"] = Json::object();
@@ -331,11 +404,47 @@ SceneDesc load_scene_file(const fs::path& file, const std::vector<std::string>& 
   } else {
     scene["objects"] = Json::array({Json{{"mesh", fs::absolute(file).string()}}});
   }
-  return load_scene_document(JsonDocument::from_json(scene, file.string(), fs::absolute(file).parent_path()), overrides);
+  return JsonDocument::from_json(scene, file.string(), fs::absolute(file).parent_path());
+}
+
+std::shared_ptr<JsonDocument> demo_scene_document() {
+  return JsonDocument::parse_text(demo_scene_json(), "builtin:demo");
+}
+
+SceneDesc load_scene_file(const fs::path& file, const std::vector<std::string>& overrides) {
+  return load_scene_document(read_scene_document(file), overrides);
 }
 
 SceneDesc load_demo_scene(const std::vector<std::string>& overrides) {
-  return load_scene_document(JsonDocument::parse_text(demo_scene_json(), "builtin:demo"), overrides);
+  return load_scene_document(demo_scene_document(), overrides);
+}
+
+Animation read_scene_animation(const JsonDocument& base, const std::vector<std::string>& overrides) {
+  auto document = std::make_shared<JsonDocument>(base);
+  if (document->root().is_object() && !document->root().contains("render")) document->root()["render"] = Json::object();
+  for (const std::string& assignment : overrides) apply_override(*document, assignment);
+  Animation animation = read_animation(document);
+  const Json& root = document->root();
+  if (animation.declared && root["animation"].contains("frames")) return animation;
+  // No frame range of its own: that of the longest imported glTF animation.
+  std::vector<std::string> imports;
+  if (root.is_object() && root.contains("import")) {
+    if (root["import"].is_string()) imports.push_back(root["import"].get<std::string>());
+    else if (root["import"].is_array())
+      for (const Json& value : root["import"])
+        if (value.is_string()) imports.push_back(value.get<std::string>());
+  }
+  double duration = 0.0;
+  for (const std::string& path : imports) {
+    const fs::path file = fs::path(path).is_absolute() ? fs::path(path) : document->directory() / path;
+    std::error_code error;
+    if (!is_gltf(file) || !fs::exists(file, error)) continue;  // the scene load reports it
+    const std::shared_ptr<const ImportedScene> imported =
+        import_cache().get(file, document->locate(JsonPointer("/import")));
+    if (imported->animation) duration = std::max(duration, imported->animation->duration());
+  }
+  if (duration > 0.0) animation.last_frame = animation.first_frame + int(std::lround(duration * animation.fps));
+  return animation;
 }
 
 }  // namespace limner

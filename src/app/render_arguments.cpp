@@ -1,0 +1,73 @@
+#include "app/render_arguments.h"
+
+#include "look/look.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+
+namespace limner::app {
+
+void add_image_options(CLI::App& command, RenderArguments& arguments) {
+  add_scene_arguments(command, arguments.scene);
+  command.add_option("--size", arguments.size, "Image size, e.g. 1920x1080 (sets render.width and render.height).")
+      ->type_name("WxH");
+  command.add_option("--spp", arguments.spp, "Samples per pixel (sets render.spp).")->type_name("N");
+  command.add_option("--seed", arguments.seed, "Sample seed (sets render.seed).")->type_name("N");
+  command.add_option("--threads", arguments.threads, "Worker threads; 0 = all cores. The image is identical for any value.")
+      ->type_name("N");
+  command.add_option("--look", arguments.look, "Render every object with this look (phong, ...), ignoring its style's look.")
+      ->type_name("NAME");
+  command.add_option("--aov", arguments.aovs,
+                     "Comma-separated AOVs to add as EXR layers: N (normal), P (position), Z (camera distance), uv,\n"
+                     "objectid, and each look's own (see docs).")
+      ->type_name("LIST");
+}
+
+std::vector<std::string> option_overrides(const RenderArguments& arguments) {
+  std::vector<std::string> extra;
+  if (!arguments.size.empty()) {
+    int width = 0, height = 0;
+    char trailing = 0;
+    if (std::sscanf(arguments.size.c_str(), "%dx%d%c", &width, &height, &trailing) != 2)
+      throw_input_error(SourceLocation{"--size " + arguments.size}, "--size must be WIDTHxHEIGHT, e.g. 1920x1080");
+    extra.push_back("render.width=" + std::to_string(width));
+    extra.push_back("render.height=" + std::to_string(height));
+  }
+  if (arguments.spp) extra.push_back("render.spp=" + std::to_string(*arguments.spp));
+  if (arguments.seed) extra.push_back("render.seed=" + std::to_string(*arguments.seed));
+  if (arguments.threads < 0) throw_input_error(SourceLocation{"--threads"}, "--threads must be 0 (all cores) or more");
+  return extra;
+}
+
+std::vector<std::string> forwarded_image_options(const RenderArguments& arguments) {
+  std::vector<std::string> words;
+  for (const std::string& assignment : arguments.scene.sets) words.insert(words.end(), {"--set", assignment});
+  if (!arguments.size.empty()) words.insert(words.end(), {"--size", arguments.size});
+  if (arguments.spp) words.insert(words.end(), {"--spp", std::to_string(*arguments.spp)});
+  if (arguments.seed) words.insert(words.end(), {"--seed", std::to_string(*arguments.seed)});
+  if (arguments.threads > 0) words.insert(words.end(), {"--threads", std::to_string(arguments.threads)});
+  if (!arguments.look.empty()) words.insert(words.end(), {"--look", arguments.look});
+  if (!arguments.aovs.empty()) words.insert(words.end(), {"--aov", arguments.aovs});
+  return words;
+}
+
+void check_look_name(const std::string& look) {
+  if (look.empty()) return;
+  const auto names = look_names();
+  if (std::find(names.begin(), names.end(), look) != names.end()) return;
+  std::string message = "unknown look '" + look + "' (looks:";
+  for (const std::string& name : names) message += " " + name;
+  throw_input_error(SourceLocation{"--look " + look}, message + ")");
+}
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> items;
+  std::stringstream stream(text);
+  std::string item;
+  while (std::getline(stream, item, ','))
+    if (!item.empty()) items.push_back(item);
+  return items;
+}
+
+}  // namespace limner::app

@@ -1,0 +1,42 @@
+// The meshes the renderer traces, Loop-subdivided once per process: every
+// frame of an animation and every re-render of a scene whose meshes are the
+// same objects (built-ins, and mesh files, which the scene loader imports
+// once per process) reuses the subdivision instead of redoing it.
+//
+// Keyed by the control mesh's address and the level. An entry holds the
+// control mesh, so that address cannot be freed and reused while the entry
+// exists; entries whose control mesh nobody else holds any more are dropped
+// whenever a new one is added.
+#pragma once
+
+#include "core/error.h"
+#include "geometry/triangle_mesh.h"
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace limner {
+
+// `control` subdivided `level` times (loop_subdivide), from the cache or made
+// now; level 0 returns `control` itself. Thread-safe: concurrent callers for
+// one key share one subdivision. Errors are those of loop_subdivide.
+std::shared_ptr<const TriangleMesh> subdivided_render_mesh(const std::shared_ptr<const TriangleMesh>& control, int level,
+                                                           const SourceLocation& where = {});
+
+struct RenderMeshCacheEntry {
+  const TriangleMesh* control = nullptr;  // identity only: may be gone once the entry is dropped
+  std::string name;                       // the control mesh's name
+  int level = 0;
+  uint64_t subdivisions = 0;  // times this (mesh, level) was subdivided (1 unless it was dropped and made again)
+  uint64_t uses = 0;          // subdivided_render_mesh calls for it
+};
+
+// Every (mesh, level) asked for since the process started (or the last
+// clear), level 0 included, in the order first asked for.
+std::vector<RenderMeshCacheEntry> render_mesh_cache_stats();
+// Drops the cached meshes and the statistics (benchmarks timing a cold start).
+void clear_render_mesh_cache();
+
+}  // namespace limner

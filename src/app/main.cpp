@@ -17,10 +17,12 @@ int main(int argc, char** argv) {
       "  limner info scene.json\n"
       "  limner render shot.json --frames 1-48 -o frames/shot.####.png\n"
       "  limner submit slurm shot.json --frames 1-240 --chunk 10 -o frames/shot.####.exr\n"
+      "  limner paints -o chart.png             list the built-in paints, draw their swatch chart\n"
       "Run 'limner COMMAND --help' for a command's options. Scene format: docs/scene-format.md");
   auto render_run = limner::app::add_render_command(app);
   auto info_run = limner::app::add_info_command(app);
   auto submit_run = limner::app::add_submit_command(app);
+  auto paints_run = limner::app::add_paints_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -38,6 +40,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("render")) return render_run();
     if (app.got_subcommand("info")) return info_run();
     if (app.got_subcommand("submit")) return submit_run();
+    if (app.got_subcommand("paints")) return paints_run();
   } catch (const std::exception& error) {
     return limner::app::report_failure(error);
   }

@@ -1,11 +1,12 @@
 #include "look/look.h"
 #include "look/phong_look.h"
+#include "look/watercolor_look.h"
 
 #include "core/json_document.h"
 
 namespace limner {
 
-std::vector<std::string> look_names() { return {"phong"}; }
+std::vector<std::string> look_names() { return {"phong", "watercolor"}; }
 
 std::unique_ptr<Look> create_look(const std::string& look, const Parameters& params, const LookContext& context,
                                   const SourceLocation& where) {
@@ -13,6 +14,8 @@ std::unique_ptr<Look> create_look(const std::string& look, const Parameters& par
   std::unique_ptr<Look> created;
   if (look == "phong") {
     created = std::make_unique<PhongLook>(read_phong_parameters(params));
+  } else if (look == "watercolor") {
+    created = create_watercolor_look(params, context);
   } else {
     std::string message = "unknown look '" + look + "'";
     const std::string suggestion = closest_match(look, look_names());

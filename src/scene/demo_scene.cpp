@@ -2,7 +2,9 @@
 
 namespace limner {
 
-// The built-in demo: the Newell teapot lit by a key light, as Lum & Ma's Fig. 10.
+// The built-in demo: the Newell teapot as a watercolor (Lum & Ma 2001,
+// Fig. 11): a warm diffuse wash, left as bare paper in the highlight, under a
+// cool unlit wash whose thickness has a gain for a hand-painted transition.
 const char* demo_scene_json() {
   return R"json({
   "render": {"width": 640, "height": 480, "spp": 16, "paper": "#f7f1e3"},
@@ -12,9 +14,15 @@ const char* demo_scene_json() {
     {"type": "ambient", "color": "#c8d4ff", "intensity": 0.18}
   ],
   "objects": [
-    {"name": "teapot", "mesh": "builtin:teapot", "style": "porcelain"}
+    {"name": "teapot", "mesh": "builtin:teapot", "subdivision": 2, "style": "watercolor"}
   ],
   "styles": {
+    "watercolor": {"look": "watercolor", "layers": [
+      {"kind": "diffuse", "paint": "indian_red", "k_diffuse": 0.55, "k_specular": 1.0, "shininess": 18,
+       "texture": {"follow": "max", "strength": 0.5}},
+      {"kind": "unlit", "paint": "french_ultramarine", "k_ambient": 0.9, "thickness_gain": {"gain": 0.7},
+       "texture": {"follow": "min", "strength": 0.6}}
+    ]},
     "porcelain": {"look": "phong", "diffuse_color": "#b5532f", "k_specular": 0.5, "shininess": 25}
   }
 }

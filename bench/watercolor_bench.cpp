@@ -1,0 +1,143 @@
+// make bench: the watercolor look (Lum & Ma 2001) — its per-mesh
+// preparation and its rendering cost against phong in the same process.
+//
+// 1. Preparation of the demo teapot at its subdivision level (2), from a cold
+//    cache: the whole RenderScene (Loop subdivision for tracing, then the
+//    look's preparation: limit curvature, orientation, streamlines, Fast LIC
+//    of every layer), and its steps one by one. Target: ≤ 1 s on 2 cores.
+// 2. The same for a mesh of about a million triangles (the built-in torus,
+//    4096 triangles, subdivided 4 times: 1,048,576 triangles).
+// 3. The demo at 1920×1080, 1 spp, once prepared: watercolor against phong
+//    (the same scene with --look phong), medians of 5 runs after a warm-up.
+//    Target: watercolor ≤ 3× phong.
+// 4. A 128×128 preview of the demo once prepared (1 spp, and the demo's own
+//    16 spp). Target: ≤ 20 ms.
+#include "geometry/curvature.h"
+#include "geometry/direction_field.h"
+#include "look/surface_preparation.h"
+#include "look/watercolor_look.h"
+#include "render/renderer.h"
+#include "scene/builtin_meshes.h"
+#include "scene/scene_loader.h"
+
+#include <tbb/info.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <functional>
+#include <vector>
+
+namespace {
+
+using namespace limner;
+using Clock = std::chrono::steady_clock;
+
+double seconds(const std::function<void()>& work) {
+  const auto start = Clock::now();
+  work();
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Median of `runs` timings of `work`, after `warmups` untimed runs.
+double median_seconds(int runs, const std::function<void()>& work, int warmups = 1) {
+  for (int i = 0; i < warmups; ++i) work();
+  std::vector<double> times;
+  for (int i = 0; i < runs; ++i) times.push_back(seconds(work));
+  std::sort(times.begin(), times.end());
+  return times[times.size() / 2];
+}
+
+// The demo style's texture keys (what its preparation builds).
+std::vector<LicTextureKey> texture_keys(const WatercolorLook& look) {
+  std::vector<LicTextureKey> keys;
+  for (const WatercolorLayer& layer : look.parameters().layers)
+    if (layer.texture.enabled()) keys.push_back(layer.texture.source);
+  return keys;
+}
+
+// Times each step of preparing `control` at `level` with the demo's layers.
+void print_preparation_steps(const TriangleMesh& control, int level, const WatercolorLook& look) {
+  SubdividedSurface subdivided;
+  const double subdivision = seconds([&] { subdivided = subdivide_with_curvature(control, level); });
+  MeshAdjacency adjacency;
+  const double adjacency_time = seconds([&] { adjacency = build_adjacency(subdivided.mesh); });
+  const CurvatureField& c = subdivided.curvature;
+  const double orientation = seconds([&] {
+    orient_direction_field(subdivided.mesh, adjacency, c.d1, c.normals, c.k1, c.k2, look.parameters().orientation);
+  });
+  clear_surface_cache();
+  const auto surface = prepare_surface(control, level, look.parameters().orientation);
+  const std::vector<LicTextureKey> keys = texture_keys(look);
+  const double streamlines = seconds([&] {
+    for (const LicTextureKey& key : keys) surface->streamlines(key.follow);
+  });
+  const double textures = seconds([&] { surface->lic_textures(keys); });
+  std::printf("    subdivision + limit curvature: %8.1f ms\n", subdivision * 1e3);
+  std::printf("    adjacency:                     %8.1f ms\n", adjacency_time * 1e3);
+  std::printf("    orientation + smoothing:       %8.1f ms\n", orientation * 1e3);
+  std::printf("    streamlines:                   %8.1f ms\n", streamlines * 1e3);
+  std::printf("    Fast LIC, %zu layer textures:   %8.1f ms\n", keys.size(), textures * 1e3);
+}
+
+void bench_preparation(const char* label, const std::vector<std::string>& overrides, int runs) {
+  const SceneDesc scene = load_demo_scene(overrides);
+  const size_t control_triangles = scene.objects[0].mesh->triangle_count();
+  const int level = scene.objects[0].subdivision;
+  size_t triangles = 0;
+  const double whole = median_seconds(
+      runs,
+      [&] {
+        clear_surface_cache();
+        const RenderScene render_scene(scene);
+        triangles = render_scene.objects()[0].prepared.render_mesh->triangle_count();
+      },
+      0);
+  std::printf("%s: %zu control triangles, subdivision %d -> %zu triangles (%d threads, cold cache, median of %d)\n",
+              label, control_triangles, level, triangles, tbb::info::default_concurrency(), runs);
+  std::printf("  RenderScene (tracing mesh + watercolor preparation): %8.1f ms\n", whole * 1e3);
+  const RenderScene render_scene(scene);
+  const double warm = median_seconds(3, [&] { const RenderScene again(scene); }, 0);
+  std::printf("  the same with the cache warm (a re-render):          %8.1f ms\n", warm * 1e3);
+  std::printf("  steps:\n");
+  print_preparation_steps(*scene.objects[0].mesh, level,
+                          dynamic_cast<const WatercolorLook&>(*render_scene.objects()[0].look));
+}
+
+void bench_watercolor_against_phong() {
+  const SceneDesc scene = load_demo_scene({"render.width=1920", "render.height=1080", "render.spp=1"});
+  const RenderScene watercolor(scene);
+  const RenderScene phong(scene, RenderSceneOptions{"phong"});
+  RenderOptions options;
+  RenderStats stats;
+  const double phong_time = median_seconds(5, [&] { render_image(phong, options, &stats); });
+  const double watercolor_time = median_seconds(5, [&] { render_image(watercolor, options); });
+  const double visibility = median_seconds(5, [&] { trace_visibility_only(watercolor, options); });
+  std::printf("demo at 1920x1080, 1 spp, prepared (%d threads, median of 5 after a warm-up)\n",
+              tbb::info::default_concurrency());
+  std::printf("  visibility only (rays): %8.1f ms\n", visibility * 1e3);
+  std::printf("  phong:                  %8.1f ms\n", phong_time * 1e3);
+  std::printf("  watercolor:             %8.1f ms\n", watercolor_time * 1e3);
+  std::printf("  ratio watercolor/phong: %8.2f   (target <= 3)\n", watercolor_time / phong_time);
+}
+
+void bench_preview() {
+  for (int spp : {1, 16}) {
+    const SceneDesc scene =
+        load_demo_scene({"render.width=128", "render.height=128", "render.spp=" + std::to_string(spp)});
+    const RenderScene render_scene(scene);
+    const double time = median_seconds(21, [&] { render_image(render_scene, RenderOptions{}); }, 3);
+    std::printf("128x128 preview of the demo, %2d spp, prepared: %6.2f ms   (target <= 20 ms)\n", spp, time * 1e3);
+  }
+}
+
+}  // namespace
+
+int main() {
+  bench_preparation("teapot (the demo)", {}, 5);
+  bench_preparation("torus, about a million triangles",
+                    {"objects.0.mesh=builtin:torus", "objects.0.subdivision=4"}, 1);
+  bench_watercolor_against_phong();
+  bench_preview();
+  return 0;
+}

@@ -1,0 +1,152 @@
+// E. B. Lum and K.-L. Ma, "Non-Photorealistic Rendering using Watercolor
+// Inspired Textures and Illumination", Pacific Graphics 2001: §4 textures
+// (LIC of Perlin noise along a principal direction), §5 lighting (paint
+// where the surface is dark), Kubelka–Munk compositing as in Curtis et al.
+// 1997. See watercolor_look.h.
+#include "look/watercolor_look.h"
+
+#include "look/watercolor_lighting.h"
+
+#include <cmath>
+
+namespace limner {
+
+namespace {
+
+// AOV layout: k1, k2, dir1 (3), dir2 (3), then thickness and texture per layer.
+constexpr int kCurvatureChannels = 8;
+
+}  // namespace
+
+WatercolorLook::WatercolorLook(WatercolorParameters parameters) : parameters_(std::move(parameters)) {}
+
+std::vector<AovChannel> WatercolorLook::aov_channels() const {
+  std::vector<AovChannel> channels = {{"k1", AovChannel::Kind::Scalar},
+                                      {"k2", AovChannel::Kind::Scalar},
+                                      {"dir1", AovChannel::Kind::Vector},
+                                      {"dir2", AovChannel::Kind::Vector}};
+  for (size_t i = 0; i < parameters_.layers.size(); ++i) {
+    const std::string layer = "layer" + std::to_string(i);
+    channels.push_back({layer + ".thickness", AovChannel::Kind::Scalar});
+    channels.push_back({layer + ".texture", AovChannel::Kind::Scalar});
+  }
+  return channels;
+}
+
+void WatercolorLook::prepare(const PreparedObject& object) {
+  auto state = std::make_shared<ObjectState>();
+  state->surface = prepare_object_surface(object, parameters_.orientation);
+  if (object.desc) {
+    const float determinant = std::abs(object.desc->transform.topLeftCorner<3, 3>().determinant());
+    if (determinant > 0.0f && std::isfinite(determinant)) state->curvature_scale = 1.0f / std::cbrt(determinant);
+  }
+  const size_t count = parameters_.layers.size();
+  state->textures.resize(count);
+  state->exact_fields.resize(count);
+  std::vector<LicTextureKey> fast_keys;
+  std::vector<size_t> fast_layers;
+  for (size_t i = 0; i < count; ++i) {
+    const LayerTexture& texture = parameters_.layers[i].texture;
+    if (!texture.enabled()) continue;
+    if (texture.method == LicMethod::Fast) {
+      fast_keys.push_back(texture.source);
+      fast_layers.push_back(i);
+    } else {
+      state->exact_fields[i] = lic_source_field(texture.source);
+      state->surface->streamlines(texture.source.follow);  // built now, not during the first pixels
+    }
+  }
+  const std::vector<std::shared_ptr<const LicTexture>> built = state->surface->lic_textures(fast_keys);
+  for (size_t k = 0; k < built.size(); ++k) state->textures[fast_layers[k]] = built[k];
+
+  std::lock_guard<std::mutex> lock(prepare_mutex_);
+  if (objects_.size() <= size_t(object.index)) objects_.resize(object.index + 1);
+  objects_[object.index] = std::move(state);
+}
+
+std::shared_ptr<const PreparedSurface> WatercolorLook::surface(int object_index) const {
+  if (object_index < 0 || size_t(object_index) >= objects_.size() || !objects_[object_index]) return nullptr;
+  return objects_[object_index]->surface;
+}
+
+float WatercolorLook::layer_texture(const ObjectState& state, size_t layer, const ShadingPoint& point) const {
+  const LayerTexture& texture = parameters_.layers[layer].texture;
+  float t;
+  if (texture.method == LicMethod::Fast) {
+    t = state.textures[layer]->evaluate(int(point.triangle), point.barycentric);
+  } else {
+    t = lic_at_point(state.surface->streamlines(texture.source.follow), int(point.triangle), point.barycentric,
+                     state.exact_fields[layer], texture.source.lic);
+  }
+  t = clamp01(t);
+  return texture.after.is_identity() ? t : texture.after.apply(t);
+}
+
+void WatercolorLook::shade(const ShadingPoint& point, std::span<const LightSample> lights, ShadeResult& result) const {
+  result.stack.clear();
+  result.stack.compositing = Compositing::KubelkaMunk;
+  const size_t layer_count = parameters_.layers.size();
+  const size_t aov_size = kCurvatureChannels + 2 * layer_count;
+  if (result.aov.size() != aov_size) result.aov.assign(aov_size, 0.0f);
+  if (point.object_index < 0 || size_t(point.object_index) >= objects_.size() || !objects_[point.object_index])
+    throw_render_error("watercolor: object " + std::to_string(point.object_index) + " was not prepared");
+  const ObjectState& state = *objects_[point.object_index];
+  const PreparedSurface& surface = *state.surface;
+  float* aov = result.aov.data();
+
+  // Curvature AOVs, interpolated from the vertices of the hit triangle.
+  const Vec3i& corners = surface.mesh().triangles[point.triangle];
+  const float u = point.barycentric.x(), v = point.barycentric.y(), w = 1.0f - u - v;
+  const CurvatureField& curvature = surface.curvature();
+  aov[0] = (w * curvature.k1[corners[0]] + u * curvature.k1[corners[1]] + v * curvature.k1[corners[2]]) *
+           state.curvature_scale;
+  aov[1] = (w * curvature.k2[corners[0]] + u * curvature.k2[corners[1]] + v * curvature.k2[corners[2]]) *
+           state.curvature_scale;
+  for (int which = 0; which < 2; ++which) {
+    const std::vector<Vec3f>& d = surface.direction(which == 0 ? PrincipalDirection::Max : PrincipalDirection::Min);
+    Vec3f direction = w * d[corners[0]] + u * d[corners[1]] + v * d[corners[2]];
+    direction -= direction.dot(point.N_object) * point.N_object;
+    if (point.object_to_world) direction = point.object_to_world->topLeftCorner<3, 3>() * direction;
+    const float length = direction.norm();
+    if (length > 1e-12f) direction /= length;
+    else direction = Vec3f::Zero();
+    for (int k = 0; k < 3; ++k) aov[2 + 3 * which + k] = direction[k];
+  }
+
+  Vec3f N = point.N;
+  if (!point.front_facing) {
+    if (!parameters_.two_sided) {
+      for (size_t i = 0; i < layer_count; ++i) aov[kCurvatureChannels + 2 * i + 1] = 0.5f;
+      return;  // bare paper
+    }
+    N = -N;
+  }
+  const float V_dot_N = std::max(0.0f, N.dot(point.V));
+  const float lightness = watercolor_lightness(N, lights);
+  float highlight = 0.0f, highlight_shininess = -1.0f;
+  for (size_t i = 0; i < layer_count; ++i) {
+    const WatercolorLayer& layer = parameters_.layers[i];
+    if (layer.lighting == LayerLighting::Diffuse && layer.k_specular > 0.0f && layer.shininess != highlight_shininess) {
+      highlight = watercolor_highlight(N, point.V, lights, layer.shininess);
+      highlight_shininess = layer.shininess;
+    }
+    const float texture = layer.texture.enabled() ? layer_texture(state, i, point) : 0.5f;
+    const float thickness = layer_thickness(layer, lightness, layer.k_specular > 0.0f ? highlight : 0.0f, V_dot_N,
+                                            texture);
+    PaintLayer paint;
+    paint.K = layer.paint.K;
+    paint.S = layer.paint.S;
+    paint.thickness = thickness;
+    result.stack.layers.push_back(paint);
+    aov[kCurvatureChannels + 2 * i] = thickness;
+    aov[kCurvatureChannels + 2 * i + 1] = texture;
+  }
+}
+
+std::unique_ptr<Look> create_watercolor_look(const Parameters& params, const LookContext& context) {
+  PaintLibrary paints;
+  if (context.scene && context.scene->paints) paints.add_scene_paints(*context.scene->paints);
+  return std::make_unique<WatercolorLook>(read_watercolor_parameters(params, paints));
+}
+
+}  // namespace limner

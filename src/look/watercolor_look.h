@@ -1,0 +1,58 @@
+// The `watercolor` look: E. B. Lum and K.-L. Ma, "Non-Photorealistic
+// Rendering using Watercolor Inspired Textures and Illumination", Pacific
+// Graphics 2001. Semitransparent paint layers, each with a thickness from
+// the inverted lighting model (§5, watercolor_lighting.h) modulated by a
+// texture made by line integral convolution of 3D Perlin noise along a
+// principal curvature direction (§4, surface_preparation.h), composited
+// with the Kubelka–Munk model over the paper (Curtis et al. 1997).
+//
+// AOVs: k1, k2 (principal curvatures, object-space surface divided by the
+// transform's mean scale), dir1, dir2 (the oriented principal directions
+// followed by "max" and "min", world space, unit), and per layer N (0 = the
+// first listed) layerN.thickness (its KM thickness x) and layerN.texture
+// (its texture t after gain_after; ½ for an untextured layer).
+#pragma once
+
+#include "look/look.h"
+#include "look/surface_preparation.h"
+#include "look/watercolor_parameters.h"
+
+#include <memory>
+#include <mutex>
+#include <vector>
+
+namespace limner {
+
+class WatercolorLook final : public Look {
+ public:
+  explicit WatercolorLook(WatercolorParameters parameters);
+
+  std::string name() const override { return "watercolor"; }
+  std::vector<AovChannel> aov_channels() const override;
+  void prepare(const PreparedObject& object) override;
+  void shade(const ShadingPoint& point, std::span<const LightSample> lights, ShadeResult& result) const override;
+
+  const WatercolorParameters& parameters() const { return parameters_; }
+  // The surface prepared for object `index` (nullptr before prepare).
+  std::shared_ptr<const PreparedSurface> surface(int object_index) const;
+
+ private:
+  // What shade() needs of one object.
+  struct ObjectState {
+    std::shared_ptr<const PreparedSurface> surface;
+    std::vector<std::shared_ptr<const LicTexture>> textures;  // per layer; null unless textured with Fast LIC
+    std::vector<ScalarField3D> exact_fields;                  // per layer; empty unless textured exactly
+    float curvature_scale = 1.0f;                             // 1 / the transform's mean scale
+  };
+
+  float layer_texture(const ObjectState& state, size_t layer, const ShadingPoint& point) const;
+
+  WatercolorParameters parameters_;
+  std::mutex prepare_mutex_;
+  std::vector<std::shared_ptr<const ObjectState>> objects_;  // by object index; written only in prepare
+};
+
+// Creates the look from a style's parameters (the factory's branch).
+std::unique_ptr<Look> create_watercolor_look(const Parameters& params, const LookContext& context);
+
+}  // namespace limner

@@ -1,0 +1,92 @@
+// The parameters of the `watercolor` look (Lum & Ma 2001) as a style holds
+// them; docs/watercolor.md documents every key with its default.
+//
+//   {"look": "watercolor",
+//    "layers": [ {layer}, … ],          bottom (first painted) first; default: a
+//                                       warm diffuse layer and a cool unlit layer
+//    "orientation": {seeds, smoothing_passes, seed, umbilic_anisotropy,
+//                    reliable_anisotropy, fill_passes},
+//    "two_sided": true}
+//
+//   layer = {"kind": "diffuse" | "unlit" | "brush",
+//            "paint": paint (pigment/paint_library.h),
+//            "texture": {noise_scale, octaves, seed, gain_before: {gain, bias},
+//                        gain_after: {gain, bias}, follow: "max" | "min",
+//                        length, step, kernel: "hann" | "box", strength,
+//                        method: "fast" | "exact"},
+//            diffuse: k_diffuse, k_specular, shininess, minimal_mixing
+//            unlit:   k_ambient
+//            brush:   lighting: "unlit" | "diffuse", then that lighting's keys
+//            any:     thickness_gain: {gain, bias}, edge_softening: {amount, power}}
+//
+// A key that belongs to another kind of layer is an error saying so; any
+// other unknown key is an error with a "did you mean".
+#pragma once
+
+#include "core/parameters.h"
+#include "geometry/direction_field.h"
+#include "look/surface_preparation.h"
+#include "pigment/paint.h"
+#include "pigment/paint_library.h"
+#include "texture/gain_bias.h"
+
+#include <string>
+#include <vector>
+
+namespace limner {
+
+enum class LayerKind { Diffuse, Unlit, Brush };
+// Which of the paper's two thickness formulas a layer uses (a brush layer may use either).
+enum class LayerLighting { Diffuse, Unlit };
+// Exact: LIC per shading point (the paper's way); Fast: Fast LIC at the vertices, interpolated.
+enum class LicMethod { Fast, Exact };
+
+struct LayerTexture {
+  LicTextureKey source;          // direction followed, noise, gain/bias before LIC, LIC parameters
+  GainBias after;                // applied to the LIC value
+  float strength = 0.5f;         // 0 = untextured; thickness × (1 − strength + 2·strength·t)
+  LicMethod method = LicMethod::Fast;
+
+  bool enabled() const { return strength > 0.0f; }
+};
+
+struct EdgeSoftening {
+  float amount = 0.0f;  // 0 = none; 1 = no paint at all where V·N = 0
+  float power = 2.0f;   // larger: only closer to the silhouette
+
+  bool enabled() const { return amount > 0.0f; }
+};
+
+struct WatercolorLayer {
+  LayerKind kind = LayerKind::Diffuse;
+  LayerLighting lighting = LayerLighting::Diffuse;
+  Paint paint;
+  LayerTexture texture;
+  // diffuse lighting: thickness (1 − (V·R)^n k_specular) k_diffuse [· (L·N) with minimal_mixing]
+  float k_diffuse = 0.6f;
+  float k_specular = 1.0f;
+  float shininess = 20.0f;
+  bool minimal_mixing = false;
+  // unlit lighting: thickness (1 − L·N) k_ambient
+  float k_ambient = 1.0f;
+  GainBias thickness_gain;  // on the lighting term in [0, 1], before the k factor
+  EdgeSoftening edge_softening;
+};
+
+struct WatercolorParameters {
+  std::vector<WatercolorLayer> layers;
+  OrientationOptions orientation;
+  bool two_sided = true;  // paint back faces (the inside of a cup) with the flipped normal
+};
+
+// The default paints of each kind (warm diffuse, cool unlit).
+inline constexpr const char* kDefaultDiffusePaint = "indian_red";
+inline constexpr const char* kDefaultUnlitPaint = "french_ultramarine";
+inline constexpr const char* kDefaultBrushPaint = "burnt_umber";
+
+// Reads a watercolor style (everything but `look`, which the scene read).
+// Paints are resolved through `paints` (built-ins plus the scene's). Does
+// not call params.finish() on the style itself; it finishes every nested object.
+WatercolorParameters read_watercolor_parameters(const Parameters& params, const PaintLibrary& paints);
+
+}  // namespace limner

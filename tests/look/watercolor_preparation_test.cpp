@@ -1,0 +1,147 @@
+// The per-mesh preparation of the watercolor look: vertex-for-vertex
+// agreement with the mesh the renderer traces, a consistent orientation,
+// and the process-wide cache (prepared once, reused by re-renders and by
+// other looks, never stale).
+#include "geometry/loop_subdivision.h"
+#include "look/surface_preparation.h"
+#include "look/watercolor_look.h"
+#include "render/render_scene.h"
+#include "scene/builtin_meshes.h"
+#include "support/test_scene.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+namespace limner {
+namespace {
+
+using testing::scene_from_json;
+
+TEST(WatercolorPreparation, SurfaceIsVertexForVertexTheTracedSubdividedMesh) {
+  const auto teapot = builtin_mesh("teapot", {});
+  const TriangleMesh traced = loop_subdivide(*teapot, 1);
+  const auto surface = prepare_surface(*teapot, 1, OrientationOptions{});
+  ASSERT_EQ(surface->mesh().vertex_count(), traced.vertex_count());
+  ASSERT_EQ(surface->mesh().triangle_count(), traced.triangle_count());
+  for (size_t v = 0; v < traced.vertex_count(); ++v)
+    ASSERT_TRUE(surface->mesh().positions[v] == traced.positions[v]) << "vertex " << v;
+  for (size_t t = 0; t < traced.triangle_count(); ++t)
+    ASSERT_TRUE(surface->mesh().triangles[t] == traced.triangles[t]) << "triangle " << t;
+  EXPECT_TRUE(surface->corresponds_to(traced));
+  TriangleMesh moved = traced;
+  moved.positions[7].x() += 1e-3f;
+  EXPECT_FALSE(surface->corresponds_to(moved));
+}
+
+TEST(WatercolorPreparation, DirectionsAreOrientedUnitTangentsAndPerpendicular) {
+  const auto torus = builtin_mesh("torus", {});
+  const auto surface = prepare_surface(*torus, 1, OrientationOptions{});
+  const auto& d1 = surface->direction(PrincipalDirection::Max);
+  const auto& d2 = surface->direction(PrincipalDirection::Min);
+  const auto& normals = surface->curvature().normals;
+  for (size_t v = 0; v < d1.size(); ++v) {
+    ASSERT_NEAR(d1[v].norm(), 1.0f, 1e-4f);
+    ASSERT_NEAR(d2[v].norm(), 1.0f, 1e-4f);
+    ASSERT_NEAR(d1[v].dot(normals[v]), 0.0f, 1e-4f);
+    ASSERT_NEAR(d1[v].dot(d2[v]), 0.0f, 1e-4f);
+  }
+  // No flips across edges: the torus has no umbilics, so every edge agrees.
+  int flipped = 0;
+  for (const MeshEdge& edge : surface->adjacency().edges) {
+    flipped += d1[edge.v0].dot(d1[edge.v1]) < 0.0f;
+    flipped += d2[edge.v0].dot(d2[edge.v1]) < 0.0f;
+  }
+  EXPECT_EQ(flipped, 0);
+}
+
+TEST(WatercolorPreparation, CacheIsKeyedByContentLevelAndOptions) {
+  clear_surface_cache();
+  const auto cube = builtin_mesh("cube", {});
+  const auto first = prepare_surface(*cube, 1, OrientationOptions{});
+  const auto again = prepare_surface(*cube, 1, OrientationOptions{});
+  EXPECT_EQ(first, again);
+  // A copy at another address is the same mesh.
+  const TriangleMesh copy = *cube;
+  EXPECT_EQ(prepare_surface(copy, 1, OrientationOptions{}), first);
+  // Level, options and content each make a new surface.
+  EXPECT_NE(prepare_surface(*cube, 2, OrientationOptions{}), first);
+  OrientationOptions other;
+  other.seed = 99;
+  EXPECT_NE(prepare_surface(*cube, 1, other), first);
+  TriangleMesh changed = *cube;
+  changed.positions[0].y() += 0.01f;
+  EXPECT_NE(prepare_surface(changed, 1, OrientationOptions{}), first);
+  const SurfaceCacheStats stats = surface_cache_stats();
+  EXPECT_EQ(stats.surface_hits, 2u);
+  EXPECT_EQ(stats.surface_misses, 4u);
+}
+
+TEST(WatercolorPreparation, CacheKeepsOnlyTheMostRecentlyUsedSurfaces) {
+  clear_surface_cache();
+  const auto cube = builtin_mesh("cube", {});
+  const auto kept = prepare_surface(*cube, 0, OrientationOptions{});
+  for (size_t i = 0; i < kSurfaceCacheCapacity + 3; ++i) {
+    OrientationOptions options;
+    options.seed = 1000 + i;
+    prepare_surface(*cube, 0, options);
+  }
+  EXPECT_EQ(surface_cache_stats().surfaces, kSurfaceCacheCapacity);
+  // Evicted from the cache, still valid where it is held; asking again prepares anew.
+  EXPECT_EQ(kept->mesh().vertex_count(), cube->vertex_count());
+  EXPECT_NE(prepare_surface(*cube, 0, OrientationOptions{}), kept);
+}
+
+const char* kTwoStyles = R"({
+  "render": {"width": 16, "height": 16, "spp": 1},
+  "objects": [{"mesh": "builtin:teapot", "style": "a", "subdivision": 1},
+              {"mesh": "builtin:teapot", "style": "b", "subdivision": 1, "transform": {"translate": [2, 0, 0]}}],
+  "styles": {"a": {"look": "watercolor", "layers": [{"kind": "diffuse", "texture": {"seed": 4}}]},
+             "b": {"look": "watercolor", "layers": [{"kind": "unlit", "paint": "cerulean_blue",
+                                                     "texture": {"seed": 4, "strength": 0.9}}]}}
+})";
+
+TEST(WatercolorPreparation, ReRendersAndOtherStylesReuseSurfacesAndTextures) {
+  clear_surface_cache();
+  const SceneDesc scene = scene_from_json(kTwoStyles);
+  const RenderScene first(scene);
+  const SurfaceCacheStats after_first = surface_cache_stats();
+  EXPECT_EQ(after_first.surface_misses, 1u);  // two objects, one mesh
+  // Same noise, gain and LIC in both styles (strength and paint differ): one texture.
+  EXPECT_EQ(after_first.textures_built, 1u);
+  const auto* a = dynamic_cast<const WatercolorLook*>(first.objects()[0].look);
+  const auto* b = dynamic_cast<const WatercolorLook*>(first.objects()[1].look);
+  ASSERT_TRUE(a && b);
+  EXPECT_EQ(a->surface(0), b->surface(1));
+
+  // The scene loaded again (a new document, new RenderScene): nothing is prepared twice.
+  const SceneDesc reloaded = scene_from_json(kTwoStyles, {"render.width=32"});
+  const RenderScene second(reloaded);
+  const SurfaceCacheStats after_second = surface_cache_stats();
+  EXPECT_EQ(after_second.surface_misses, 1u);
+  EXPECT_EQ(after_second.textures_built, 1u);
+  EXPECT_EQ(dynamic_cast<const WatercolorLook*>(second.objects()[0].look)->surface(0), a->surface(0));
+}
+
+TEST(WatercolorPreparation, FastTextureMatchesExactLicAtTheVertices) {
+  const auto torus = builtin_mesh("torus", {});
+  const auto surface = prepare_surface(*torus, 1, OrientationOptions{});
+  LicTextureKey key;
+  key.follow = PrincipalDirection::Min;
+  key.noise.noise_scale = 0.15f;
+  key.lic.length = 0.4f;
+  const std::vector<LicTextureKey> keys = {key};
+  const auto texture = surface->lic_textures(keys)[0];
+  const ScalarField3D field = lic_source_field(key);
+  const SurfaceStreamlines& streamlines = surface->streamlines(PrincipalDirection::Min);
+  double total = 0;
+  int count = 0;
+  for (size_t v = 0; v < surface->mesh().vertex_count(); v += 37, ++count) {
+    const float exact = lic_at_point(streamlines, streamlines.vertex_location(int(v)), field, key.lic);
+    total += std::abs(exact - texture->vertex_values()[v]);
+  }
+  EXPECT_LT(total / count, 0.01) << "mean |fast − exact| over " << count << " vertices";
+}
+
+}  // namespace
+}  // namespace limner

@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 SETUP_STAMP := $(BUILD)/.deps-installed
 
-.PHONY: all setup configure build demo test bench gallery clean
+.PHONY: all setup configure build demo test bench gallery gallery-anim clean
 
 all: build
 
@@ -32,6 +32,10 @@ bench: build
 
 gallery: build
 	bash scripts/render-gallery.sh $(BUILD)/limner out/gallery
+
+# The animated examples as MP4 (H.264 through ffmpeg), with a frame strip of each.
+gallery-anim: build
+	bash scripts/render-animation-gallery.sh $(BUILD)/limner out/gallery/animation
 
 clean:
 	rm -rf $(BUILD) out

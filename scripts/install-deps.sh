@@ -8,6 +8,7 @@ packages=(
   libtbb-dev libeigen3-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   ffmpeg libcpp-httplib-dev
+  slurm-wlm munge
 )
 missing=()
 for p in "${packages[@]}"; do

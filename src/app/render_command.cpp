@@ -209,6 +209,7 @@ int run_render(const RenderArguments& arguments) {
   scene_options.look_override = arguments.look;
 
   bool aovs_checked = false;
+  Rgb video_background = Rgb(1.0f, 1.0f, 1.0f);  // the first frame's, for padding an odd size
   for (const size_t position : to_render) {
     const int frame = frames[position];
     const fs::path path = frame_path(position);
@@ -224,6 +225,7 @@ int run_render(const RenderArguments& arguments) {
     stats.prepare += seconds_since(start);
 
     const RenderSettings& settings = scene.render;
+    if (position == to_render.front()) video_background = settings.background;
     FrameProgress frame_progress(progress, int64_t(settings.width) * settings.height);
     RenderOptions options;
     options.threads = arguments.threads;
@@ -267,8 +269,7 @@ int run_render(const RenderArguments& arguments) {
     const auto start = std::chrono::steady_clock::now();
     VideoOptions video_options;
     video_options.fps = animation.fps;
-    const SceneDesc first = load_scene_document(std::make_shared<JsonDocument>(*base), overrides, double(frames.front()));
-    video_options.pad_color = first.render.background;
+    video_options.pad_color = video_background;
     encode_video(ffmpeg, *video_frames, int(frames.size()), output_text, video_options);
     stats.encode = seconds_since(start);
     if (!arguments.quiet)

@@ -1,0 +1,177 @@
+// glTF node animation sampled at the scene's frame rate, frame 1 = time 0:
+// a file written here with LINEAR, STEP and CUBICSPLINE channels, and every
+// expected transform worked out by hand from the glTF 2.0 specification
+// (Appendix C).
+#include "scene/gltf_animation.h"
+#include "scene/importer.h"
+#include "scene/scene_loader.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+
+namespace limner {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr int kFloat = 5126;
+
+std::string base64(const std::vector<unsigned char>& bytes) {
+  static const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (size_t i = 0; i < bytes.size(); i += 3) {
+    const uint32_t b0 = bytes[i], b1 = i + 1 < bytes.size() ? bytes[i + 1] : 0, b2 = i + 2 < bytes.size() ? bytes[i + 2] : 0;
+    const uint32_t triple = (b0 << 16) | (b1 << 8) | b2;
+    out += alphabet[(triple >> 18) & 63];
+    out += alphabet[(triple >> 12) & 63];
+    out += i + 1 < bytes.size() ? alphabet[(triple >> 6) & 63] : '=';
+    out += i + 2 < bytes.size() ? alphabet[triple & 63] : '=';
+  }
+  return out;
+}
+
+struct Builder {
+  std::vector<unsigned char> bin;
+  Json doc = {{"asset", {{"version", "2.0"}}}};
+  int floats(const std::vector<float>& values, const std::string& type) {
+    const size_t offset = bin.size();
+    bin.resize(offset + values.size() * 4);
+    std::memcpy(bin.data() + offset, values.data(), values.size() * 4);
+    doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", values.size() * 4}});
+    const size_t components = type == "SCALAR" ? 1 : type == "VEC3" ? 3 : 4;
+    doc["accessors"].push_back({{"bufferView", int(doc["bufferViews"].size()) - 1}, {"componentType", kFloat},
+                                {"count", values.size() / components}, {"type", type}});
+    return int(doc["accessors"].size()) - 1;
+  }
+  fs::path write(const std::string& name) {
+    doc["buffers"] = Json::array({{{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + base64(bin)}}});
+    const fs::path dir = fs::temp_directory_path() / ("limner_gltf_animation_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const fs::path file = dir / name;
+    std::ofstream(file) << doc.dump(1);
+    return file;
+  }
+};
+
+const double kS = std::sqrt(0.5);
+
+// Node 0 "mover": LINEAR translation (0,0,0)→(2,0,0) over 1 s; STEP scale 1 → 3 at 0.5 s.
+// Node 1 "spinner": CUBICSPLINE rotation identity → 90° about Y over 1 s with zero
+// tangents; CUBICSPLINE translation from 0 back to 0 with out-tangent (1,0,0).
+// Node 2: a camera with a LINEAR translation z 5 → 10 over 2 s.
+fs::path write_animated_file() {
+  Builder b;
+  const int positions = b.floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
+  b.doc["meshes"] = Json::array({{{"name", "tri"}, {"primitives", Json::array({{{"attributes", {{"POSITION", positions}}}}})}}});
+  b.doc["cameras"] = Json::array({{{"type", "perspective"}, {"perspective", {{"yfov", 0.8}, {"znear", 0.1}}}}});
+  b.doc["nodes"] = Json::array({{{"name", "mover"}, {"mesh", 0}}, {{"name", "spinner"}, {"mesh", 0}},
+                                {{"name", "eye"}, {"camera", 0}, {"translation", {0, 0, 5}}}});
+  b.doc["scenes"] = Json::array({{{"nodes", {0, 1, 2}}}});
+  b.doc["scene"] = 0;
+  const int one_second = b.floats({0, 1}, "SCALAR");
+  const int half = b.floats({0, 0.5f}, "SCALAR");
+  const int two_seconds = b.floats({0, 2}, "SCALAR");
+  const int moves = b.floats({0, 0, 0, 2, 0, 0}, "VEC3");
+  const int grows = b.floats({1, 1, 1, 3, 3, 3}, "VEC3");
+  const float s = float(kS);
+  // CUBICSPLINE triplets per key: in-tangent, value, out-tangent.
+  const int turns = b.floats({0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, /**/ 0, 0, 0, 0, 0, s, 0, s, 0, 0, 0, 0}, "VEC4");
+  const int nudges = b.floats({0, 0, 0, 0, 0, 0, 1, 0, 0, /**/ 0, 0, 0, 0, 0, 0, 0, 0, 0}, "VEC3");
+  const int backs = b.floats({0, 0, 5, 0, 0, 10}, "VEC3");
+  b.doc["animations"] = Json::array({{{"name", "action"},
+      {"samplers", Json::array({{{"input", one_second}, {"output", moves}, {"interpolation", "LINEAR"}},
+                                {{"input", half}, {"output", grows}, {"interpolation", "STEP"}},
+                                {{"input", one_second}, {"output", turns}, {"interpolation", "CUBICSPLINE"}},
+                                {{"input", one_second}, {"output", nudges}, {"interpolation", "CUBICSPLINE"}},
+                                {{"input", two_seconds}, {"output", backs}}})},
+      {"channels", Json::array({{{"sampler", 0}, {"target", {{"node", 0}, {"path", "translation"}}}},
+                                {{"sampler", 1}, {"target", {{"node", 0}, {"path", "scale"}}}},
+                                {{"sampler", 2}, {"target", {{"node", 1}, {"path", "rotation"}}}},
+                                {{"sampler", 3}, {"target", {{"node", 1}, {"path", "translation"}}}},
+                                {{"sampler", 4}, {"target", {{"node", 2}, {"path", "translation"}}}}})}}});
+  return b.write("animated.gltf");
+}
+
+SceneDesc scene_at(const fs::path& file, double frame) {
+  return load_scene_document(read_scene_document(file), {}, frame);
+}
+
+const ObjectDesc& object_named(const SceneDesc& scene, const std::string& name) {
+  for (const ObjectDesc& object : scene.objects)
+    if (object.name == name) return object;
+  throw std::runtime_error("no object " + name);
+}
+
+TEST(GltfAnimation, LinearTranslationAtTheFrameRate) {
+  const fs::path file = write_animated_file();
+  // 24 fps, frame 1 = 0 s: frame 7 = 0.25 s, frame 13 = 0.5 s, frame 25 = 1 s.
+  EXPECT_NEAR(object_named(scene_at(file, 1), "mover").transform(0, 3), 0.0f, 1e-6f);
+  EXPECT_NEAR(object_named(scene_at(file, 7), "mover").transform(0, 3), 0.5f, 1e-6f);
+  EXPECT_NEAR(object_named(scene_at(file, 13), "mover").transform(0, 3), 1.0f, 1e-6f);
+  EXPECT_NEAR(object_named(scene_at(file, 25), "mover").transform(0, 3), 2.0f, 1e-6f);
+  // After the last key the last value holds.
+  EXPECT_NEAR(object_named(scene_at(file, 60), "mover").transform(0, 3), 2.0f, 1e-6f);
+}
+
+TEST(GltfAnimation, StepScaleSwitchesAtItsKey) {
+  const fs::path file = write_animated_file();
+  EXPECT_NEAR(object_named(scene_at(file, 12), "mover").transform(1, 1), 1.0f, 1e-6f);  // 11/24 s < 0.5 s
+  EXPECT_NEAR(object_named(scene_at(file, 13), "mover").transform(1, 1), 3.0f, 1e-6f);  // 0.5 s
+  EXPECT_NEAR(object_named(scene_at(file, 20), "mover").transform(0, 0), 3.0f, 1e-6f);
+}
+
+TEST(GltfAnimation, CubicSplineRotationAndTangents) {
+  const fs::path file = write_animated_file();
+  // Zero tangents, s = ½: p = ½(identity) + ½(90° about Y), normalised: 45° about Y.
+  const Mat4f m = object_named(scene_at(file, 13), "spinner").transform;
+  EXPECT_NEAR(m(0, 0), float(kS), 1e-5f);
+  EXPECT_NEAR(m(0, 2), float(kS), 1e-5f);
+  EXPECT_NEAR(m(2, 0), -float(kS), 1e-5f);
+  // Translation: t_d·(s³ − 2s² + s)·b_0 with t_d = 1, s = ½, b_0 = (1, 0, 0): x = 0.125.
+  EXPECT_NEAR(m(0, 3), 0.125f, 1e-6f);
+  // At s = ¼: (1/64 − 2/16 + 1/4) = 0.140625.
+  EXPECT_NEAR(object_named(scene_at(file, 7), "spinner").transform(0, 3), 0.140625f, 1e-6f);
+  // At the keys: the key values.
+  EXPECT_NEAR(object_named(scene_at(file, 25), "spinner").transform(0, 2), 1.0f, 1e-5f);
+  EXPECT_NEAR(object_named(scene_at(file, 25), "spinner").transform(0, 3), 0.0f, 1e-6f);
+}
+
+TEST(GltfAnimation, CamerasFollowTheirNodes) {
+  const fs::path file = write_animated_file();
+  EXPECT_NEAR(scene_at(file, 1).camera.position.z(), 5.0f, 1e-5f);
+  EXPECT_NEAR(scene_at(file, 25).camera.position.z(), 7.5f, 1e-5f);  // 1 s of 2
+  ASSERT_TRUE(scene_at(file, 49).camera.camera_to_world.has_value());
+  EXPECT_NEAR((*scene_at(file, 49).camera.camera_to_world)(2, 3), 10.0f, 1e-5f);
+}
+
+TEST(GltfAnimation, FrameRateAndRangeComeFromTheScene) {
+  const fs::path file = write_animated_file();
+  // The glTF lasts 2 s: at 24 fps frames 1–49.
+  const Animation range = read_scene_animation(*read_scene_document(file));
+  EXPECT_EQ(range.first_frame, 1);
+  EXPECT_EQ(range.last_frame, 49);
+  // A limner scene importing it at 12 fps: frame 7 is 0.5 s.
+  const fs::path scene = file.parent_path() / "at12.json";
+  std::ofstream(scene) << R"({"import": "animated.gltf", "animation": {"fps": 12}})";
+  EXPECT_NEAR(object_named(load_scene_file(scene), "mover").transform(0, 3), 0.0f, 1e-6f);
+  EXPECT_NEAR(object_named(load_scene_document(read_scene_document(scene), {}, 7.0), "mover").transform(0, 3), 1.0f, 1e-6f);
+  EXPECT_EQ(read_scene_animation(*read_scene_document(scene)).last_frame, 25);
+}
+
+TEST(GltfAnimation, SamplerSlerpsTheShorterArc) {
+  GltfSampler sampler;
+  sampler.components = 4;
+  sampler.times = {0.0, 1.0};
+  // Identity and 90° about Z written with w < 0 (the same rotation as +w).
+  sampler.values = {0, 0, 0, 1, 0, 0, -kS, -kS};
+  const std::vector<double> q = sampler.sample(0.5);
+  // 45° about Z (either sign of the quaternion).
+  const double sign = q[3] < 0 ? -1.0 : 1.0;
+  EXPECT_NEAR(sign * q[2], std::sin(M_PI / 8), 1e-9);
+  EXPECT_NEAR(sign * q[3], std::cos(M_PI / 8), 1e-9);
+}
+
+}  // namespace
+}  // namespace limner

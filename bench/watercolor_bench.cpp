@@ -16,6 +16,7 @@
 #include "geometry/direction_field.h"
 #include "look/surface_preparation.h"
 #include "look/watercolor_look.h"
+#include "render/render_mesh_cache.h"
 #include "render/renderer.h"
 #include "scene/builtin_meshes.h"
 #include "scene/scene_loader.h"
@@ -89,6 +90,7 @@ void bench_preparation(const char* label, const std::vector<std::string>& overri
       runs,
       [&] {
         clear_surface_cache();
+        clear_render_mesh_cache();
         const RenderScene render_scene(scene);
         triangles = render_scene.objects()[0].prepared.render_mesh->triangle_count();
       },
@@ -98,7 +100,7 @@ void bench_preparation(const char* label, const std::vector<std::string>& overri
   std::printf("  RenderScene (tracing mesh + watercolor preparation): %8.1f ms\n", whole * 1e3);
   const RenderScene render_scene(scene);
   const double warm = median_seconds(3, [&] { const RenderScene again(scene); }, 0);
-  std::printf("  the same with the cache warm (a re-render):          %8.1f ms\n", warm * 1e3);
+  std::printf("  the same with the caches warm (a re-render):         %8.1f ms\n", warm * 1e3);
   std::printf("  steps:\n");
   print_preparation_steps(*scene.objects[0].mesh, level,
                           dynamic_cast<const WatercolorLook&>(*render_scene.objects()[0].look));

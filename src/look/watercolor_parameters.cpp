@@ -21,13 +21,13 @@ GainBias read_gain_bias(const Parameters& owner, const std::string& key, const G
 // the direction; a brush layer sharpens the noise before LIC (Fig. 4/6).
 LayerTexture default_texture(LayerKind kind, int layer_index) {
   LayerTexture texture;
-  texture.source.noise.noise_scale = 0.06f;
+  texture.source.noise.noise_scale = 0.08f;
   texture.source.noise.octaves = 2;
   texture.source.noise.seed = uint32_t(layer_index);
-  texture.source.lic.length = 0.3f;
+  texture.source.lic.length = 0.25f;
   texture.source.lic.kernel = LicKernel::Hann;
   texture.after = GainBias{0.75f, 0.5f};  // LIC averages contrast away; give some back
-  texture.strength = kind == LayerKind::Unlit ? 0.6f : 0.5f;
+  texture.strength = 0.5f;
   if (kind == LayerKind::Brush) {
     texture.source.before = GainBias{0.9f, 0.5f};
     texture.after = GainBias{0.85f, 0.45f};
@@ -105,7 +105,6 @@ WatercolorLayer read_layer(const Parameters& p, int index, const PaintLibrary& p
   }
   layer.texture = read_texture(p, layer.kind, index);
 
-  const std::vector<std::string>& own = layer.lighting == LayerLighting::Diffuse ? kDiffuseKeys : kUnlitKeys;
   const std::vector<std::string>& other = layer.lighting == LayerLighting::Diffuse ? kUnlitKeys : kDiffuseKeys;
   if (layer.lighting == LayerLighting::Diffuse) {
     layer.k_diffuse = p.get_float("k_diffuse", layer.k_diffuse, 0.0f);
@@ -116,25 +115,26 @@ WatercolorLayer read_layer(const Parameters& p, int index, const PaintLibrary& p
     if (layer.kind == LayerKind::Brush) layer.k_ambient = 0.6f;
     layer.k_ambient = p.get_float("k_ambient", layer.k_ambient, 0.0f);
   }
-  (void)own;
+  const std::string article_kind = std::string(layer.kind == LayerKind::Unlit ? "an " : "a ") + kind_name(layer.kind);
+  const char* lighting_name = layer.lighting == LayerLighting::Diffuse ? "diffuse" : "unlit";
   for (const std::string& key : other) {
     if (!p.has(key)) continue;
-    const std::string what = layer.kind == LayerKind::Brush ? std::string("a brush layer with \"lighting\": \"") +
-                                                                   (layer.lighting == LayerLighting::Diffuse ? "diffuse" : "unlit") + "\""
-                                                             : std::string(layer.kind == LayerKind::Unlit ? "an " : "a ") + kind_name(layer.kind) + " layer";
+    const std::string what = layer.kind == LayerKind::Brush
+                                 ? "a brush layer with \"lighting\": \"" + std::string(lighting_name) + "\""
+                                 : article_kind + " layer";
     p.fail(key, key + " does not apply to " + what + " (it belongs to the " +
                     (layer.lighting == LayerLighting::Diffuse ? "unlit" : "diffuse") + " lighting)");
   }
   if (layer.kind != LayerKind::Brush && p.has("lighting"))
-    p.fail("lighting", "lighting applies only to brush layers (" +
-                           std::string(layer.kind == LayerKind::Unlit ? "an " : "a ") + kind_name(layer.kind) +
-                           " layer always uses its own)");
+    p.fail("lighting", "lighting applies only to brush layers (" + article_kind + " layer always uses its own)");
   layer.thickness_gain = read_gain_bias(p, "thickness_gain", layer.thickness_gain);
   layer.edge_softening = read_edge_softening(p);
   p.finish();
   return layer;
 }
 
+// Without `layers`: the demo's pair (Fig. 11), a warm diffuse wash left bare
+// in the highlight under a cool unlit wash with an abrupt, hand-painted edge.
 std::vector<WatercolorLayer> default_layers(const PaintLibrary& paints, const SourceLocation& where) {
   WatercolorLayer diffuse;
   diffuse.kind = LayerKind::Diffuse;
@@ -146,6 +146,8 @@ std::vector<WatercolorLayer> default_layers(const PaintLibrary& paints, const So
   unlit.lighting = LayerLighting::Unlit;
   unlit.paint = paints.resolve(Json(kDefaultUnlitPaint), where, kDefaultUnlitPaint);
   unlit.texture = default_texture(LayerKind::Unlit, 1);
+  unlit.texture.source.follow = PrincipalDirection::Min;
+  unlit.thickness_gain = kDefaultUnlitThicknessGain;
   return {diffuse, unlit};
 }
 

@@ -63,12 +63,12 @@ struct WatercolorLayer {
   Paint paint;
   LayerTexture texture;
   // diffuse lighting: thickness (1 − (V·R)^n k_specular) k_diffuse [· (L·N) with minimal_mixing]
-  float k_diffuse = 0.6f;
+  float k_diffuse = 0.45f;
   float k_specular = 1.0f;
-  float shininess = 20.0f;
+  float shininess = 8.0f;
   bool minimal_mixing = false;
   // unlit lighting: thickness (1 − L·N) k_ambient
-  float k_ambient = 1.0f;
+  float k_ambient = 1.2f;
   GainBias thickness_gain;  // on the lighting term in [0, 1], before the k factor
   EdgeSoftening edge_softening;
 };
@@ -80,9 +80,11 @@ struct WatercolorParameters {
 };
 
 // The default paints of each kind (warm diffuse, cool unlit).
-inline constexpr const char* kDefaultDiffusePaint = "indian_red";
+inline constexpr const char* kDefaultDiffusePaint = "brilliant_orange";
 inline constexpr const char* kDefaultUnlitPaint = "french_ultramarine";
 inline constexpr const char* kDefaultBrushPaint = "burnt_umber";
+// The unlit layer's thickness_gain when the style has no `layers` (explicit layers default to none).
+inline constexpr GainBias kDefaultUnlitThicknessGain{0.65f, 0.35f};
 
 // Reads a watercolor style (everything but `look`, which the scene read).
 // Paints are resolved through `paints` (built-ins plus the scene's). Does

@@ -18,12 +18,11 @@ const char* demo_scene_json() {
   ],
   "styles": {
     "watercolor": {"look": "watercolor", "layers": [
-      {"kind": "diffuse", "paint": "indian_red", "k_diffuse": 0.55, "k_specular": 1.0, "shininess": 18,
-       "texture": {"follow": "max", "strength": 0.5}},
-      {"kind": "unlit", "paint": "french_ultramarine", "k_ambient": 0.9, "thickness_gain": {"gain": 0.7},
-       "texture": {"follow": "min", "strength": 0.6}}
-    ]},
-    "porcelain": {"look": "phong", "diffuse_color": "#b5532f", "k_specular": 0.5, "shininess": 25}
+      {"kind": "diffuse", "paint": "brilliant_orange", "k_diffuse": 0.45, "k_specular": 1.0, "shininess": 8,
+       "texture": {"follow": "max", "noise_scale": 0.08, "length": 0.25, "strength": 0.5}},
+      {"kind": "unlit", "paint": "french_ultramarine", "k_ambient": 1.2, "thickness_gain": {"gain": 0.65, "bias": 0.35},
+       "texture": {"follow": "min", "noise_scale": 0.08, "length": 0.25, "strength": 0.5}}
+    ]}
   }
 }
 )json";

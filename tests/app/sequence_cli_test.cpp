@@ -205,6 +205,17 @@ TEST_F(Sequence, VideoIsH264AtTheScenesFrameRate) {
   EXPECT_NE(probe.output.find("nb_read_frames=6"), std::string::npos) << probe.output;  // animation.frames [1, 6]
 }
 
+TEST_F(Sequence, HelpShowsSequenceAndFarmExamples) {
+  const CommandResult render = run_limner("render --help");
+  EXPECT_EQ(render.exit_code, 0) << render.output;
+  for (const char* option : {"--frames", "--skip-existing", "--chunk", "--index", "--stats", ".mp4"})
+    EXPECT_NE(render.output.find(option), std::string::npos) << option;
+  const CommandResult submit = run_limner("submit slurm --help");
+  EXPECT_EQ(submit.exit_code, 0) << submit.output;
+  for (const char* option : {"--partition", "--dry-run", "--chunk", "Example"})
+    EXPECT_NE(submit.output.find(option), std::string::npos) << option;
+}
+
 TEST_F(Sequence, SubmitDryRunPrintsTheArrayJob) {
   const CommandResult result = run_limner("submit slurm " + scene() + " --frames 1001-1010 --chunk 4 --spp 2 --set render.paper=#fffaf0 "
                                           "--partition render --dry-run -o " + at("f.####.exr"));

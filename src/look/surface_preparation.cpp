@@ -186,7 +186,6 @@ class SurfaceCache {
       if (found == slots_.end()) {
         ++misses_;
         found = slots_.emplace(key, std::make_shared<SurfaceSlot>()).first;
-        evict_beyond_capacity(found->second.get());
       } else {
         ++hits_;
       }
@@ -197,6 +196,8 @@ class SurfaceCache {
       tbb::this_task_arena::isolate(
           [&] { slot->surface = std::make_shared<const PreparedSurface>(control, level, orientation, where); });
     });
+    std::lock_guard<std::mutex> lock(mutex_);
+    evict_beyond_capacity(slot.get());
     return slot->surface;
   }
 
@@ -213,12 +214,19 @@ class SurfaceCache {
   }
 
  private:
+  // Surfaces a look still holds are never dropped (they would only be made
+  // again on the next render); of the others the most recent are kept.
   void evict_beyond_capacity(const SurfaceSlot* keep) {
-    while (slots_.size() > kSurfaceCacheCapacity) {
+    for (;;) {
+      size_t unused_count = 0;
       auto oldest = slots_.end();
-      for (auto it = slots_.begin(); it != slots_.end(); ++it)
-        if (it->second.get() != keep && (oldest == slots_.end() || it->second->last_use < oldest->second->last_use))
-          oldest = it;
+      for (auto it = slots_.begin(); it != slots_.end(); ++it) {
+        const SurfaceSlot& slot = *it->second;
+        if (!slot.surface || slot.surface.use_count() > 1) continue;  // being made, or in use
+        ++unused_count;
+        if (&slot != keep && (oldest == slots_.end() || slot.last_use < oldest->second->last_use)) oldest = it;
+      }
+      if (unused_count <= kSurfaceCacheCapacity || oldest == slots_.end()) return;
       slots_.erase(oldest);
     }
   }

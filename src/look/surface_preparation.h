@@ -15,7 +15,8 @@
 // - its streamlines (one set per followed direction) and LIC textures (keyed
 //   by everything that changes their values: direction, noise, gain/bias
 //   before LIC, kernel, length, step) are built on first use and kept with it.
-// The cache keeps the kSurfaceCacheCapacity most recently used surfaces.
+// The cache keeps every surface still in use (held by a look) and, of the
+// others, the kSurfaceCacheCapacity most recently used.
 //
 // Vertex correspondence: the mesh of a PreparedSurface is exactly what
 // loop_subdivide(control, level) returns (both come from refine_loop), so

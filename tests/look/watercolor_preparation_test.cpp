@@ -77,19 +77,26 @@ TEST(WatercolorPreparation, CacheIsKeyedByContentLevelAndOptions) {
   EXPECT_EQ(stats.surface_misses, 4u);
 }
 
-TEST(WatercolorPreparation, CacheKeepsOnlyTheMostRecentlyUsedSurfaces) {
+TEST(WatercolorPreparation, CacheKeepsSurfacesInUseAndTheMostRecentOthers) {
   clear_surface_cache();
   const auto cube = builtin_mesh("cube", {});
-  const auto kept = prepare_surface(*cube, 0, OrientationOptions{});
-  for (size_t i = 0; i < kSurfaceCacheCapacity + 3; ++i) {
+  auto options_with_seed = [](uint64_t seed) {
     OrientationOptions options;
-    options.seed = 1000 + i;
-    prepare_surface(*cube, 0, options);
-  }
-  EXPECT_EQ(surface_cache_stats().surfaces, kSurfaceCacheCapacity);
-  // Evicted from the cache, still valid where it is held; asking again prepares anew.
-  EXPECT_EQ(kept->mesh().vertex_count(), cube->vertex_count());
-  EXPECT_NE(prepare_surface(*cube, 0, OrientationOptions{}), kept);
+    options.seed = seed;
+    return options;
+  };
+  const std::shared_ptr<const PreparedSurface> held = prepare_surface(*cube, 0, options_with_seed(1));
+  // Asked for once and let go: the cache alone holds it.
+  const std::weak_ptr<const PreparedSurface> first_unheld = prepare_surface(*cube, 0, options_with_seed(2));
+  for (uint64_t seed = 3; seed < 3 + kSurfaceCacheCapacity + 4; ++seed) prepare_surface(*cube, 0, options_with_seed(seed));
+  // The held one and the capacity's worth of the latest unheld ones.
+  EXPECT_EQ(surface_cache_stats().surfaces, kSurfaceCacheCapacity + 1);
+  EXPECT_EQ(prepare_surface(*cube, 0, options_with_seed(1)), held);
+  // The oldest unheld one was dropped: gone entirely, and made anew when asked for.
+  EXPECT_TRUE(first_unheld.expired());
+  const uint64_t misses = surface_cache_stats().surface_misses;
+  prepare_surface(*cube, 0, options_with_seed(2));
+  EXPECT_EQ(surface_cache_stats().surface_misses, misses + 1);
 }
 
 const char* kTwoStyles = R"({

@@ -1,4 +1,5 @@
 #include "look/look.h"
+#include "look/painterly_look.h"
 #include "look/phong_look.h"
 #include "look/watercolor_look.h"
 
@@ -6,7 +7,7 @@
 
 namespace limner {
 
-std::vector<std::string> look_names() { return {"phong", "watercolor"}; }
+std::vector<std::string> look_names() { return {"phong", "watercolor", "painterly"}; }
 
 std::unique_ptr<Look> create_look(const std::string& look, const Parameters& params, const LookContext& context,
                                   const SourceLocation& where) {
@@ -16,6 +17,8 @@ std::unique_ptr<Look> create_look(const std::string& look, const Parameters& par
     created = std::make_unique<PhongLook>(read_phong_parameters(params));
   } else if (look == "watercolor") {
     created = create_watercolor_look(params, context);
+  } else if (look == "painterly") {
+    created = create_painterly_look(params, context);
   } else {
     std::string message = "unknown look '" + look + "'";
     const std::string suggestion = closest_match(look, look_names());

@@ -1,0 +1,63 @@
+// make bench: the painterly look against phong on the same scene and rays.
+//
+// The painterly demo (examples/painterly/still-life.json: a still life of
+// built-in meshes, five stroke layers, noise, outlines and bump) at
+// 1920×1080, 1 spp, rendered with its painterly styles and with every object
+// switched to phong (`--look phong`), both in this process, each the median
+// of several runs after a warm-up. Target: painterly ≤ 3× phong.
+// Speed is measured here, never asserted in tests.
+#include "render/renderer.h"
+#include "scene/scene_loader.h"
+
+#include <tbb/info.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <cstdio>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace limner;
+
+// Median of `runs` timings of `work`, after one warm-up run.
+double median_seconds(int runs, const std::function<void()>& work) {
+  work();
+  std::vector<double> times;
+  for (int i = 0; i < runs; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    work();
+    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  std::sort(times.begin(), times.end());
+  return times[times.size() / 2];
+}
+
+int bench_painterly_against_phong(int runs) {
+  const std::string file = std::string(LIMNER_SOURCE_DIR) + "/examples/painterly/still-life.json";
+  const SceneDesc scene = load_scene_file(file, {"render.width=1920", "render.height=1080", "render.spp=1"});
+  const RenderScene painterly_scene(scene);
+  const RenderScene phong_scene(scene, RenderSceneOptions{"phong"});
+  RenderOptions options;
+  RenderStats stats;
+  const double phong = median_seconds(runs, [&] { render_image(phong_scene, options, &stats); });
+  const uint64_t rays = stats.camera_rays + stats.shadow_rays;
+  const double painterly = median_seconds(runs, [&] { render_image(painterly_scene, options); });
+  std::printf("painterly vs phong (examples/painterly/still-life.json, 1920x1080, 1 spp, %d threads, %llu rays)\n",
+              tbb::info::default_concurrency(), (unsigned long long)rays);
+  std::printf("  phong:                     %8.1f ms\n", phong * 1e3);
+  std::printf("  painterly:                 %8.1f ms\n", painterly * 1e3);
+  std::printf("  ratio painterly / phong:   %8.2f   (target <= 3)\n", painterly / phong);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // An optional argument sets the number of timed runs (default 5).
+  const int runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 5;
+  return bench_painterly_against_phong(runs);
+}

@@ -1,0 +1,74 @@
+// The `painterly` look: Kaushik Pal, "A Shader Based Approach to Painterly
+// Rendering", M.S. thesis, Texas A&M University, 2004. A surface shader of
+// layers composited back to front with blend(a, b, x) = a(1 − x) + b·x
+// (ch. IV "Layers and Compositing", Figs. 27–28):
+//   layer 0        the base colour Cs;
+//   underpainting  painted only where the angle between V and N is below a
+//                  threshold plus noise; beyond it nothing is painted and the
+//                  canvas shows (coverage 0, A = 0): the broken silhouette
+//                  (Figs. 22–23);
+//   outline        where V·N is below a threshold plus noise;
+//   strokes 1..N   brush-stroke layers tiled k×k (stroke_layer.h), coloured
+//                  from base/diffuse/shadow colours by the light at the point
+//                  (the illuminance loop, Fig. 30), with colour jitter; each
+//                  stroke's opacity is the stroke opacity × the underpainting
+//                  opacity (the thesis' "final opacity");
+// plus depth cue (Fig. 20, and fewer stroke layers in the distance), bump
+// from the overpainting (Fig. 31), single/double sides (Fig. 15), transmitted
+// light (Fig. 16), UV projections (Fig. 17) and, beyond the thesis, stroke
+// layers of Kubelka–Munk paints (`compositing: "km"`).
+#pragma once
+
+#include "look/look.h"
+#include "look/painterly_parameters.h"
+#include "look/stroke_layer.h"
+#include "texture/noise_texture.h"
+
+#include <map>
+#include <memory>
+#include <mutex>
+
+namespace limner {
+
+class PainterlyLook final : public Look {
+ public:
+  explicit PainterlyLook(PainterlyParameters parameters);
+
+  std::string name() const override { return "painterly"; }
+  // painterly_uv, painterly_N, underpainting.alpha/.color, outline.alpha/.color,
+  // then layerK.alpha and layerK.color for each stroke layer K = 1..N.
+  std::vector<AovChannel> aov_channels() const override;
+  // Fits the UV projection to the object; `projection: "mesh"` on a mesh
+  // without texture coordinates is a BadInput error at the style naming the object.
+  void prepare(const PreparedObject& object) override;
+  void shade(const ShadingPoint& point, std::span<const LightSample> lights, ShadeResult& result) const override;
+
+  const PainterlyParameters& parameters() const { return parameters_; }
+
+ private:
+  // What prepare() fits to each object: its UV projection and its size (half
+  // its bounding box's diagonal, object space), the unit of the noise scales.
+  struct PreparedSurface {
+    UvProjection projection;
+    float size = 1.0f;
+  };
+  const PreparedSurface& surface_for(int object_index) const;
+
+  PainterlyParameters parameters_;
+  StrokeLayers strokes_;
+  NoiseTexture underpainting_noise_;
+  NoiseTexture outline_noise_;
+  NoiseTexture stroke_noise_s_;
+  NoiseTexture stroke_noise_t_;
+  Paint depth_cue_paint_;
+  PreparedSurface unprepared_;  // for points of objects prepare() never saw
+  mutable std::mutex prepare_mutex_;
+  std::map<int, PreparedSurface> surfaces_;  // by object index; written only by prepare()
+  int aov_floats_ = 0;
+};
+
+// The factory entry point: reads the parameters (context.scene supplies the
+// scene's paints and folder) and makes the look.
+std::unique_ptr<Look> create_painterly_look(const Parameters& params, const LookContext& context);
+
+}  // namespace limner

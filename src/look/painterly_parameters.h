@@ -1,0 +1,109 @@
+// The parameters of the `painterly` look (Pal 2004), as a style in a scene
+// file gives them; every key, its default and range is documented in
+// docs/painterly.md.
+#pragma once
+
+#include "core/color.h"
+#include "core/error.h"
+#include "core/parameters.h"
+#include "geometry/uv_projection.h"
+#include "look/layer_stack.h"
+#include "pigment/paint.h"
+#include "texture/brush_image.h"
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace limner {
+
+struct SceneDesc;
+
+enum class PaintedSides { Double, Single };
+
+// The underpainting: painted where the angle between V and N is below
+// threshold + noise (Pal 2004, Figs. 22–23); nothing is painted beyond it.
+struct UnderpaintingParameters {
+  Rgb color = Rgb::Zero();          // default: 0.55 × base_color
+  float opacity = 1.0f;             // [0, 1]
+  float threshold_degrees = 70.0f;  // [0, 90]
+  float noise_degrees = 8.0f;       // ≥ 0: the threshold varies by ±noise
+  float noise_scale = 0.15f;        // > 0, in object sizes (half the bounding box diagonal)
+};
+
+// The outline: where V·N < threshold + noise (Pal 2004, ch. III).
+struct OutlineParameters {
+  Rgb color = Rgb(0.02f, 0.015f, 0.012f);
+  float opacity = 0.8f;       // [0, 1]
+  float threshold = 0.45f;    // on V·N, [0, 1]: larger is thicker
+  float noise = 0.12f;        // ≥ 0: the threshold varies by ±noise
+  float noise_scale = 0.08f;  // > 0, in object sizes
+  bool above_strokes = false; // the thesis paints it under the strokes
+};
+
+struct StrokeJitter {
+  float position = 0.6f;          // [0, 1]: of a tile; 1 puts a stroke's centre anywhere in its tile
+  float scale = 0.3f;             // [0, 0.95]: size varies by ±scale
+  float rotation_degrees = 20.0f; // [0, 180]: angle varies by ±rotation
+  float color = 0.15f;            // [0, 1]: each channel varies by ±color (relative)
+};
+
+struct StrokeParameters {
+  int layers = 4;                 // [0, 32]: layer k tiles texture space k×k times
+  std::vector<std::shared_ptr<const BrushImage>> brushes;  // default: builtin round, flat, tapered
+  float opacity = 0.75f;          // [0, 1]
+  float size = 1.3f;              // (0, 4]: a stroke's width in tiles
+  float rotate_degrees = 0.0f;    // the strokes' mean direction in UV space
+  int tones = 4;                  // [0, 64]: 0 continuous; n ≥ 2: each stroke takes one of n light levels
+  StrokeJitter jitter;
+  float noise = 0.15f;            // ≥ 0: ss, tt perturbed by ±noise tiles
+  float noise_scale = 0.5f;       // > 0, in object sizes
+  float thickness = 1.0f;         // > 0: km paint thickness of a fully opaque stroke
+};
+
+// Atmospheric perspective (Pal 2004, Fig. 20) and, by option, the thesis'
+// future work "dynamic stroke depth": fewer stroke layers in the distance.
+struct DepthCueParameters {
+  bool enabled = false;           // true when the style has `depth_cue`
+  Rgb color = Rgb(0.75f, 0.8f, 0.9f);
+  float near = 0.0f;              // ≥ 0: no shift closer than this
+  float far = 100.0f;             // > near: full shift (× amount) from here on
+  float amount = 1.0f;            // [0, 1]
+  bool fewer_strokes = false;
+  int far_layers = 1;             // [0, layers]: stroke layers left at `far`
+};
+
+struct BumpParameters {
+  float strength = 0.0f;          // ≥ 0; 0 is off
+};
+
+// Paints for `compositing: "km"`: the stroke pigment is a mixture of these.
+struct StrokePaints {
+  Paint base, diffuse, shadow;
+};
+
+struct PainterlyParameters {
+  Rgb base_color = Rgb(0.45f, 0.2f, 0.09f);
+  Rgb diffuse_color = Rgb::Ones();  // default: base + 0.45·((1, 0.95, 0.85) − base)
+  Rgb shadow_color = Rgb::Zero();   // default: 0.3·base + (0.01, 0.015, 0.05)
+  PaintedSides sides = PaintedSides::Double;
+  float transmission = 0.0f;      // ≥ 0: light from behind a thin surface, scaled
+  uint32_t seed = 0;
+  UvProjectionSpec uv;
+  UnderpaintingParameters underpainting;
+  OutlineParameters outline;
+  StrokeParameters strokes;
+  DepthCueParameters depth_cue;
+  BumpParameters bump;
+  Compositing compositing = Compositing::Blend;
+  StrokePaints paints;            // used with Compositing::KubelkaMunk
+  SourceLocation where;           // the style, for errors found later (prepare)
+};
+
+// Reads every key (and calls finish() on each nested object; the caller
+// finishes the top level). Brushes are loaded here, relative to the scene
+// file's folder; `scene` (may be null) provides the scene's `paints`.
+PainterlyParameters read_painterly_parameters(const Parameters& params, const SceneDesc* scene);
+
+}  // namespace limner

@@ -1,0 +1,131 @@
+// Brush-stroke alpha masks (Pal 2004, ch. III "Brush Texture specifications").
+#include "texture/brush_image.h"
+
+#include "core/math.h"
+#include "texture/builtin_brushes.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <map>
+#include <mutex>
+#include <system_error>
+
+namespace limner {
+
+namespace {
+
+constexpr float kVisibleAlpha = 1.0f / 512.0f;  // below half an 8-bit step a texel counts as empty
+constexpr const char* kBuiltinPrefix = "builtin:";
+
+// A non-square image centred on a transparent square, so strokes keep their proportions.
+std::vector<float> pad_to_square(const std::vector<float>& alpha, int width, int height, int& size) {
+  size = std::max(width, height);
+  if (width == height) return alpha;
+  std::vector<float> square(size_t(size) * size, 0.0f);
+  const int x0 = (size - width) / 2, y0 = (size - height) / 2;
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) square[size_t(y + y0) * size + x + x0] = alpha[size_t(y) * width + x];
+  return square;
+}
+
+}  // namespace
+
+BrushImage::BrushImage(std::string name, int width, int height, std::vector<float> alpha)
+    : name_(std::move(name)), width_(width), height_(height), alpha_(std::move(alpha)) {
+  double sum = 0.0;
+  float farthest = 0.0f;
+  // A texel's bilinear footprint reaches one texel beyond its centre.
+  const float margin = std::sqrt(2.0f) / float(std::min(width_, height_));
+  for (int y = 0; y < height_; ++y)
+    for (int x = 0; x < width_; ++x) {
+      float& value = alpha_[size_t(y) * width_ + x];
+      value = clamp01(std::isfinite(value) ? value : 0.0f);
+      sum += value;
+      if (value < kVisibleAlpha) continue;
+      const float dx = (float(x) + 0.5f) / float(width_) - 0.5f, dy = (float(y) + 0.5f) / float(height_) - 0.5f;
+      farthest = std::max(farthest, std::sqrt(dx * dx + dy * dy) + margin);
+    }
+  reach_ = std::min(farthest, std::sqrt(0.5f));
+  coverage_ = alpha_.empty() ? 0.0f : float(sum / double(alpha_.size()));
+}
+
+BrushImage load_brush_image(const std::filesystem::path& file, const SourceLocation& where) {
+  const std::string shown = file.string();
+  std::error_code error;
+  if (!std::filesystem::exists(file, error)) throw_input_error(where, "brush image '" + shown + "' does not exist");
+  if (std::filesystem::is_directory(file, error))
+    throw_input_error(where, "brush image '" + shown + "' is a folder, not an image");
+  // Straight alpha: OpenImageIO would otherwise premultiply RGB by A on reading.
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  auto input = OIIO::ImageInput::open(shown, &config);
+  if (!input) {
+    std::string reason = OIIO::geterror();
+    throw_input_error(where, "cannot read brush image '" + shown + "'" + (reason.empty() ? "" : ": " + reason));
+  }
+  const OIIO::ImageSpec& spec = input->spec();
+  const int width = spec.width, height = spec.height, channels = spec.nchannels;
+  if (width <= 0 || height <= 0 || channels <= 0)
+    throw_input_error(where, "brush image '" + shown + "' is empty");
+  if (int64_t(width) * height > int64_t(8192) * 8192)
+    throw_input_error(where, "brush image '" + shown + "' is larger than 8192×8192 texels");
+  std::vector<float> pixels(size_t(width) * height * channels);
+  if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, pixels.data())) {
+    const std::string reason = input->geterror();
+    throw_input_error(where, "cannot read brush image '" + shown + "'" + (reason.empty() ? "" : ": " + reason));
+  }
+  input->close();
+  std::vector<float> alpha(size_t(width) * height);
+  for (size_t i = 0; i < alpha.size(); ++i) {
+    const float* p = &pixels[i * channels];
+    float value = p[0];
+    if (channels == 2) value = p[0] * p[1];
+    if (channels >= 3) value = 0.2126f * p[0] + 0.7152f * p[1] + 0.0722f * p[2];
+    if (channels >= 4) value *= p[3];
+    alpha[i] = value;
+  }
+  int size = 0;
+  std::vector<float> square = pad_to_square(alpha, width, height, size);
+  return BrushImage(shown, size, size, std::move(square));
+}
+
+std::shared_ptr<const BrushImage> find_brush(const std::string& reference, const std::filesystem::path& directory,
+                                             const SourceLocation& where) {
+  struct Cached {
+    std::shared_ptr<const BrushImage> brush;
+    std::uintmax_t size = 0;
+    std::filesystem::file_time_type modified{};
+  };
+  static std::mutex mutex;
+  static std::map<std::string, Cached> cache;
+
+  if (reference.empty()) throw_input_error(where, "a brush must be \"builtin:NAME\" or an image file path, got \"\"");
+  if (reference.rfind(kBuiltinPrefix, 0) == 0) {
+    const std::lock_guard<std::mutex> lock(mutex);
+    Cached& entry = cache[reference];
+    if (!entry.brush)
+      entry.brush = std::make_shared<const BrushImage>(
+          make_builtin_brush(reference.substr(std::char_traits<char>::length(kBuiltinPrefix)), where));
+    return entry.brush;
+  }
+  std::filesystem::path file = reference;
+  if (file.is_relative() && !directory.empty()) file = directory / file;
+  std::error_code error;
+  const std::uintmax_t size = std::filesystem::file_size(file, error);
+  const std::filesystem::file_time_type modified =
+      error ? std::filesystem::file_time_type{} : std::filesystem::last_write_time(file, error);
+  const std::string key = file.lexically_normal().string();
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    const auto found = cache.find(key);
+    if (!error && found != cache.end() && found->second.size == size && found->second.modified == modified)
+      return found->second.brush;
+  }
+  // Read outside the lock: a large image should not stall other looks' brushes.
+  auto brush = std::make_shared<const BrushImage>(load_brush_image(file, where));
+  const std::lock_guard<std::mutex> lock(mutex);
+  cache[key] = Cached{brush, size, modified};
+  return brush;
+}
+
+}  // namespace limner

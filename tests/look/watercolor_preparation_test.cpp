@@ -5,11 +5,15 @@
 #include "geometry/loop_subdivision.h"
 #include "look/surface_preparation.h"
 #include "look/watercolor_look.h"
+#include "render/render_mesh_cache.h"
 #include "render/render_scene.h"
+#include "render/renderer.h"
 #include "scene/builtin_meshes.h"
 #include "support/test_scene.h"
 
 #include <gtest/gtest.h>
+
+#include <tbb/task_arena.h>
 
 #include <cstring>
 
@@ -148,6 +152,27 @@ TEST(WatercolorPreparation, FastTextureMatchesExactLicAtTheVertices) {
     total += std::abs(exact - texture->vertex_values()[v]);
   }
   EXPECT_LT(total / count, 0.01) << "mean |fast − exact| over " << count << " vertices";
+}
+
+TEST(WatercolorPreparation, PreparationIsIndependentOfTheThreadCount) {
+  // Prepared from scratch on 1 and on 4 threads, rendered on 1: identical bytes.
+  const SceneDesc scene = scene_from_json(kTwoStyles, {"render.width=40", "render.height=30"});
+  RenderOptions options;
+  options.threads = 1;
+  options.aovs = {"layer0.texture", "dir1", "k1"};
+  std::vector<ImageBuffer> images;
+  for (int threads : {1, 4}) {
+    clear_surface_cache();
+    clear_render_mesh_cache();
+    tbb::task_arena arena(threads);
+    arena.execute([&] {
+      const RenderScene render_scene(scene);
+      images.push_back(render_image(render_scene, options));
+    });
+  }
+  EXPECT_EQ(surface_cache_stats().surface_misses, 1u);  // the second run really prepared again
+  ASSERT_EQ(images[0].data().size(), images[1].data().size());
+  EXPECT_TRUE(images[0].data() == images[1].data());
 }
 
 }  // namespace

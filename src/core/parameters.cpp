@@ -102,10 +102,13 @@ float Parameters::get_float(const std::string& key, float fallback, float min, f
   const double number = value->get<double>();
   if (std::abs(number) > std::numeric_limits<float>::max())
     fail(key, key + " is out of range for a 32-bit float, got " + describe(*value));
-  if (number < min || number > max)
+  // Compare in float: a documented bound such as 0.05 must accept the JSON 0.05,
+  // whose double value lies below the float 0.05f.
+  const float single = static_cast<float>(number);
+  if (single < min || single > max)
     fail(key, range_message(key, format_number(min), format_number(max), std::isfinite(min), std::isfinite(max),
-                            number < min, *value));
-  return static_cast<float>(number);
+                            single < min, *value));
+  return single;
 }
 
 int Parameters::get_int(const std::string& key, int fallback, int min, int max) const {

@@ -101,3 +101,16 @@ TEST(SceneLoader, ErrorsNameTheirPlace) {
 
 }  // namespace
 }  // namespace limner
+
+namespace limner {
+namespace {
+
+TEST(SceneLoader, DocumentedMinimumIsAccepted) {
+  // filter_radius' documented minimum is 0.05; the JSON value 0.05 is a double
+  // slightly below the float 0.05f and must still be accepted.
+  const SceneDesc scene = testing::scene_from_json(R"({"render": {"filter_radius": 0.05}, "objects": [{"mesh": "builtin:cube"}]})");
+  EXPECT_FLOAT_EQ(scene.render.filter_radius, 0.05f);
+}
+
+}  // namespace
+}  // namespace limner

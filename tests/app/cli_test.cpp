@@ -1,6 +1,8 @@
 // The command line as a user meets it: exit codes, messages with locations,
 // nothing written on bad input, existing files untouched, identical bytes for
 // any thread count.
+#include "support/command_runner.h"
+
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -16,23 +18,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandResult {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
-
-CommandResult run_limner(const std::string& arguments) {
-  const std::string command = std::string(LIMNER_BINARY) + " " + arguments + " 2>&1";
-  CommandResult result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return result;
-  char buffer[4096];
-  size_t count;
-  while ((count = fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, count);
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
+using limner::testing::CommandResult;
+using limner::testing::run_limner;
+using limner::testing::run_shell;
 
 class Cli : public ::testing::Test {
  protected:

@@ -1,5 +1,7 @@
 // `limner paints` as a user meets it: the twelve built-in paints with their
 // coefficients, a scene's own paints, the swatch chart, and bad input.
+#include "support/command_runner.h"
+
 #include <gtest/gtest.h>
 
 #include <OpenImageIO/imageio.h>
@@ -14,23 +16,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandResult {
-  int exit_code = -1;
-  std::string output;
-};
-
-CommandResult run_limner(const std::string& arguments) {
-  const std::string command = std::string(LIMNER_BINARY) + " " + arguments + " 2>&1";
-  CommandResult result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return result;
-  char buffer[4096];
-  size_t count;
-  while ((count = fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, count);
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
+using limner::testing::CommandResult;
+using limner::testing::run_limner;
+using limner::testing::run_shell;
 
 fs::path scratch_folder() {
   const fs::path folder = fs::temp_directory_path() / ("limner-paints-" + std::to_string(::getpid()));

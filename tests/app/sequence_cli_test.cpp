@@ -1,6 +1,8 @@
 // Frame sequences, farm chunks, resuming and video from the command line, as
 // a pipeline meets them: files named by the pattern, exit codes a farm can act
 // on (0 done, 2 bad input, 1 worth retrying), nothing written on bad input.
+#include "support/command_runner.h"
+
 #include <gtest/gtest.h>
 
 #include <OpenImageIO/imageio.h>
@@ -20,27 +22,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandResult {
-  int exit_code = -1;
-  std::string output;
-};
-
-CommandResult run_shell(const std::string& command_line) {
-  CommandResult result;
-  FILE* pipe = popen((command_line + " 2>&1").c_str(), "r");
-  if (!pipe) return result;
-  char buffer[4096];
-  size_t count;
-  while ((count = fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, count);
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
-
-// `environment` is put before the command, e.g. "SLURM_ARRAY_TASK_ID=2".
-CommandResult run_limner(const std::string& arguments, const std::string& environment = "") {
-  return run_shell(environment + (environment.empty() ? "" : " ") + LIMNER_BINARY + " " + arguments);
-}
+using limner::testing::CommandResult;
+using limner::testing::run_limner;
+using limner::testing::run_shell;
 
 const char* kSpinning = R"({
   "render": {"width": 40, "height": 30, "spp": 1},

@@ -4,6 +4,8 @@
 // 12-frame job in chunks of 4, and every frame must come back whole. The
 // daemons are stopped at the end whatever happens. Skipped, saying why, only
 // where the Slurm or munge programs are not installed.
+#include "support/command_runner.h"
+
 #include <gtest/gtest.h>
 
 #include <OpenImageIO/imageio.h>
@@ -33,22 +35,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandResult {
-  int exit_code = -1;
-  std::string output;
-};
-
-CommandResult run_shell(const std::string& command_line) {
-  CommandResult result;
-  FILE* pipe = popen((command_line + " 2>&1").c_str(), "r");
-  if (!pipe) return result;
-  char buffer[4096];
-  size_t count;
-  while ((count = fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, count);
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
+using limner::testing::CommandResult;
+using limner::testing::run_shell;
 
 // Daemons live in /usr/sbin, which a non-root PATH may lack.
 fs::path find_tool(const std::string& name) {

@@ -225,6 +225,13 @@ function groupTree(schema) {
   };
   const root = ensure('');
   for (const entry of schema) ensure(entry.group).entries.push(entry);
+  // An optional object with keys of its own is switched on and off in its section's header.
+  for (const entry of schema) {
+    if (entry.type !== 'object' || !nodes.has(entry.path)) continue;
+    nodes.get(entry.path).object = entry;
+    const parent = nodes.get(entry.group);
+    parent.entries = parent.entries.filter((e) => e !== entry);
+  }
   return root;
 }
 
@@ -254,12 +261,35 @@ function section(node, depth) {
   const details = element('details', { class: `group depth-${Math.min(depth, 4)}`, 'data-group': node.pointer });
   details.open = isOpen(node.pointer);
   details.addEventListener('toggle', () => openGroups.set(node.pointer, details.open));
-  details.append(element('summary', {}, element('span', { class: 'group-label', text: groupLabel(node.pointer) })));
+  const summary = element('summary', {}, element('span', { class: 'group-label', text: groupLabel(node.pointer) }));
+  if (node.object) summary.append(objectToggle(node.object, details));
+  details.append(summary);
   const body = element('div', { class: 'group-body' });
   for (const entry of node.entries) body.append(entryRow(entry));
   for (const child of node.children) body.append(section(child, depth + 1));
   details.append(body);
   return details;
+}
+
+// The header switch of an optional object: on adds {}, off removes the key (its default).
+function objectToggle(entry, details) {
+  const box = element('input', { type: 'checkbox', class: 'enable', 'data-path': entry.path,
+    'aria-label': `${entry.key} enabled`, title: `${entry.description} (on: add it; off: remove it, the default)` });
+  // A click on the switch toggles the value, not the section.
+  box.addEventListener('click', (event) => event.stopPropagation());
+  box.addEventListener('change', () => {
+    if (box.checked) { openGroups.set(entry.path, true); details.open = true; }
+    edit(entry.path, box.checked ? {} : undefined);
+  });
+  const update = () => {
+    const present = getAt(doc, entry.path);
+    box.checked = present !== undefined && present !== null && typeof present === 'object';
+    details.classList.toggle('absent', !box.checked);
+    details.classList.toggle('present', present !== undefined);
+  };
+  rows.set(entry.path, { row: details, update });
+  update();
+  return element('span', { class: 'switch', title: entry.description }, box, element('span', { class: 'small', text: 'on' }));
 }
 
 function refreshLabels() {

@@ -646,7 +646,8 @@ async function showLevel(job, blob, response) {
   img.dataset.generation = String(job.gen);
   img.dataset.level = String(job.level);
   img.dataset.view = job.view;
-  const ms = response.headers.get('X-Limner-Milliseconds');
+  const header = response.headers.get('X-Limner-Milliseconds');
+  const ms = header !== null && Number.isFinite(Number(header)) ? Math.round(Number(header)) : null;  // "12.345000"
   const view = scene.views.find((v) => v.id === job.view);
   $('#status').textContent = `generation ${job.gen} · level ${job.level + 1}/${scene.levels.length} · ` +
     `${level.width}×${level.height} · ${level.spp} spp` + (ms !== null ? ` · ${ms} ms` : '') +

@@ -245,8 +245,11 @@ function buildPanel() {
   rows.clear();
   const root = groupTree(scene.schema);
   const sections = [];
+  // The scene's top-level keys in the order of the scene format, others after them as read.
+  const order = ['/render', '/camera', '/lights', '/objects', '/styles', '/paints'];
+  const rank = (node) => (order.includes(node.pointer) ? order.indexOf(node.pointer) : order.length);
+  for (const child of [...root.children].sort((a, b) => rank(a) - rank(b))) sections.push(section(child, 0));
   if (root.entries.length) sections.push(section({ pointer: '', entries: root.entries, children: [] }, 0));
-  for (const child of root.children) sections.push(section(child, 0));
   $('#params').replaceChildren(...sections);
 
   if (focus) {
@@ -650,7 +653,7 @@ async function showLevel(job, blob, response) {
   const ms = header !== null && Number.isFinite(Number(header)) ? Math.round(Number(header)) : null;  // "12.345000"
   const view = scene.views.find((v) => v.id === job.view);
   $('#status').textContent = `generation ${job.gen} · level ${job.level + 1}/${scene.levels.length} · ` +
-    `${level.width}×${level.height} · ${level.spp} spp` + (ms !== null ? ` · ${ms} ms` : '') +
+    `${level.width}×${level.height} · ${level.spp} spp` + (ms === null ? '' : Number(header) === 0 ? ' · cached' : ` · ${ms} ms`) +
     (job.view !== 'color' && view ? ` · ${view.label}` : '');
 }
 

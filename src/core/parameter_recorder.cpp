@@ -1,0 +1,50 @@
+#include "core/parameter_recorder.h"
+
+#include "core/parameters.h"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+
+namespace limner {
+
+namespace {
+
+thread_local ParameterRecorder* t_active = nullptr;
+
+}  // namespace
+
+ParameterRecorder* ParameterRecorder::active() { return t_active; }
+
+ScopedParameterRecording::ScopedParameterRecording(ParameterRecorder& recorder) : previous_(t_active) {
+  t_active = &recorder;
+}
+
+ScopedParameterRecording::~ScopedParameterRecording() { t_active = previous_; }
+
+void record_parameter(const Parameters& owner, const std::string& key, const std::string& type, Json fallback,
+                      std::optional<double> min, std::optional<double> max, const std::vector<std::string>& choices) {
+  ParameterRecorder* recorder = ParameterRecorder::active();
+  if (!recorder || !owner.document()) return;
+  RecordedParameter parameter;
+  parameter.document = owner.document().get();
+  parameter.pointer = owner.pointer() / key;
+  parameter.type = type;
+  parameter.fallback = std::move(fallback);
+  if (min && std::isfinite(*min)) parameter.min = min;
+  if (max && std::isfinite(*max)) parameter.max = max;
+  parameter.choices = choices;
+  parameter.present = owner.has(key);
+  recorder->record(std::move(parameter));
+}
+
+Json json_number(float value) {
+  if (!std::isfinite(value)) return nullptr;
+  std::array<char, 32> buffer{};
+  const auto written = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+  double shortest = 0.0;
+  std::from_chars(buffer.data(), written.ptr, shortest);
+  return shortest;
+}
+
+}  // namespace limner

@@ -1,6 +1,8 @@
 // Reading the watercolor look's style (see watercolor_parameters.h and docs/watercolor.md).
 #include "look/watercolor_parameters.h"
 
+#include "core/parameter_recorder.h"
+
 #include <algorithm>
 
 namespace limner {
@@ -95,13 +97,14 @@ WatercolorLayer read_layer(const Parameters& p, int index, const PaintLibrary& p
     layer.lighting = layer.kind == LayerKind::Unlit ? LayerLighting::Unlit : LayerLighting::Diffuse;
   }
 
+  const char* default_paint = layer.kind == LayerKind::Diffuse ? kDefaultDiffusePaint
+                             : layer.kind == LayerKind::Unlit ? kDefaultUnlitPaint
+                                                              : kDefaultBrushPaint;
+  record_parameter(p, "paint", "paint", default_paint);  // read by hand below: the getters never see the default
   if (p.has("paint")) {
     layer.paint = paints.resolve(p, "paint");
   } else {
-    const char* name = layer.kind == LayerKind::Diffuse ? kDefaultDiffusePaint
-                       : layer.kind == LayerKind::Unlit ? kDefaultUnlitPaint
-                                                        : kDefaultBrushPaint;
-    layer.paint = paints.resolve(Json(name), p.location(), name);
+    layer.paint = paints.resolve(Json(default_paint), p.location(), default_paint);
   }
   layer.texture = read_texture(p, layer.kind, index);
 
@@ -152,6 +155,18 @@ std::vector<WatercolorLayer> default_layers(const PaintLibrary& paints, const So
 }
 
 }  // namespace
+
+Json default_watercolor_layers_json() {
+  // What default_layers() builds, as a reader of explicit layers needs it
+  // said: the texture seeds (layer indices), gains and strengths are those
+  // layers' own defaults already.
+  const Json unlit_gain = {{"gain", json_number(kDefaultUnlitThicknessGain.gain)},
+                           {"bias", json_number(kDefaultUnlitThicknessGain.bias)}};
+  return Json::array({
+      {{"kind", "diffuse"}, {"paint", kDefaultDiffusePaint}, {"texture", {{"follow", "max"}}}},
+      {{"kind", "unlit"}, {"paint", kDefaultUnlitPaint}, {"thickness_gain", unlit_gain}, {"texture", {{"follow", "min"}}}},
+  });
+}
 
 WatercolorParameters read_watercolor_parameters(const Parameters& params, const PaintLibrary& paints) {
   WatercolorParameters result;

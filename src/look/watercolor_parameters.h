@@ -86,6 +86,10 @@ inline constexpr const char* kDefaultBrushPaint = "burnt_umber";
 // The unlit layer's thickness_gain when the style has no `layers` (explicit layers default to none).
 inline constexpr GainBias kDefaultUnlitThicknessGain{0.65f, 0.35f};
 
+// The layers a style without `layers` paints, as explicit `layers` JSON that
+// reads back to the same parameters (so a preview can offer them for editing).
+Json default_watercolor_layers_json();
+
 // Reads a watercolor style (everything but `look`, which the scene read).
 // Paints are resolved through `paints` (built-ins plus the scene's). Does
 // not call params.finish() on the style itself; it finishes every nested object.

@@ -1,0 +1,336 @@
+// The preview's parameter schema: every key the readers read is listed, with
+// the reader's own defaults and limits, a description and a usable slider;
+// absent optional objects are opened up; the default watercolor layers can
+// be made explicit without changing a pixel.
+#include "serve/parameter_schema.h"
+
+#include "core/parameter_recorder.h"
+#include "look/watercolor_parameters.h"
+#include "render/renderer.h"
+#include "scene/scene_loader.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+
+namespace limner {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<fs::path> example_scenes() {
+  std::vector<fs::path> scenes;
+  for (const auto& file : fs::recursive_directory_iterator(fs::path(LIMNER_SOURCE_DIR) / "examples"))
+    if (file.is_regular_file() && file.path().extension() == ".json") scenes.push_back(file.path());
+  std::sort(scenes.begin(), scenes.end());
+  return scenes;
+}
+
+std::shared_ptr<JsonDocument> document_of(const std::string& text) { return JsonDocument::parse_text(text, "test.json"); }
+
+const Json* entry_at(const Json& schema, const std::string& path) {
+  for (const Json& entry : schema)
+    if (entry["path"] == path) return &entry;
+  return nullptr;
+}
+
+// Every value the document gives that is not a container of further keys:
+// objects and arrays of objects are walked into, anything else is a leaf.
+void collect_leaves(const Json& value, const JsonPointer& at, std::vector<JsonPointer>& leaves) {
+  const bool array_of_objects = value.is_array() && !value.empty() &&
+                                std::all_of(value.begin(), value.end(), [](const Json& v) { return v.is_object(); });
+  if (value.is_object()) {
+    for (const auto& [key, member] : value.items()) collect_leaves(member, at / key, leaves);
+  } else if (array_of_objects) {
+    for (size_t i = 0; i < value.size(); ++i) collect_leaves(value[i], at / i, leaves);
+  } else if (!at.empty()) {
+    leaves.push_back(at);
+  }
+}
+
+// The leaf is an entry, or lies inside a paint or raw-JSON entry that stands for it.
+bool covered(const Json& schema, const JsonPointer& leaf) {
+  const std::string path = leaf.to_string();
+  for (const Json& entry : schema) {
+    const std::string entry_path = entry["path"];
+    if (entry_path == path) return true;
+    if ((entry["type"] == "paint" || entry["type"] == "json") && path.rfind(entry_path + "/", 0) == 0) return true;
+  }
+  return false;
+}
+
+void expect_complete(const std::shared_ptr<JsonDocument>& document, const std::string& name) {
+  const Json schema = build_parameter_schema(document);
+  ASSERT_TRUE(schema.is_array()) << name;
+  EXPECT_FALSE(schema.empty()) << name;
+  std::vector<JsonPointer> leaves;
+  collect_leaves(document->root(), JsonPointer(), leaves);
+  for (const JsonPointer& leaf : leaves) EXPECT_TRUE(covered(schema, leaf)) << name << ": " << leaf.to_string();
+  // Panels: between two keys of one object only keys inside that object.
+  std::map<std::string, size_t> last_of_group;
+  for (size_t k = 0; k < schema.size(); ++k) {
+    const std::string group = schema[k]["group"];
+    const auto last = last_of_group.find(group);
+    if (last != last_of_group.end())
+      for (size_t between = last->second + 1; between < k; ++between)
+        EXPECT_EQ(schema[between]["path"].get<std::string>().rfind(group + "/", 0), 0u)
+            << name << ": " << schema[between]["path"] << " between keys of " << group;
+    last_of_group[group] = k;
+  }
+  for (const Json& entry : schema) {
+    EXPECT_FALSE(entry["description"].get<std::string>().empty()) << name << ": no description for " << entry["path"];
+    const std::string type = entry["type"];
+    EXPECT_NE(type, "key") << name << ": " << entry["path"];
+    EXPECT_EQ(entry["group"], JsonPointer(entry["path"].get<std::string>()).parent_pointer().to_string());
+    if (type == "number" || type == "integer") {
+      ASSERT_TRUE(entry.contains("slider_min") && entry.contains("slider_max") && entry.contains("step"))
+          << name << ": " << entry["path"];
+      EXPECT_LT(entry["slider_min"].get<double>(), entry["slider_max"].get<double>()) << name << ": " << entry["path"];
+      EXPECT_GT(entry["step"].get<double>(), 0.0) << name << ": " << entry["path"];
+      if (entry.contains("min")) EXPECT_GE(entry["slider_min"].get<double>(), entry["min"].get<double>()) << entry["path"];
+    }
+    if (type == "choice") {
+      EXPECT_FALSE(entry["choices"].empty()) << name << ": " << entry["path"];
+      if (entry["default"].is_string() && !entry["default"].get<std::string>().empty())
+        EXPECT_NE(std::find(entry["choices"].begin(), entry["choices"].end(), entry["default"]), entry["choices"].end())
+            << name << ": " << entry["path"];
+    }
+  }
+}
+
+TEST(ParameterSchema, EveryKeyOfTheDemoIsListedWithADescription) {
+  expect_complete(demo_scene_document(), "demo");
+}
+
+TEST(ParameterSchema, EveryKeyOfEveryExampleIsListedWithADescription) {
+  const std::vector<fs::path> scenes = example_scenes();
+  ASSERT_GT(scenes.size(), 20u);
+  for (const fs::path& scene : scenes) expect_complete(read_scene_document(scene), scene.filename().string());
+}
+
+TEST(ParameterSchema, DemoEntriesArePlacedAndTyped) {
+  const Json schema = build_parameter_schema(demo_scene_document());
+  const Json* k_diffuse = entry_at(schema, "/styles/watercolor/layers/0/k_diffuse");
+  ASSERT_NE(k_diffuse, nullptr);
+  EXPECT_EQ((*k_diffuse)["group"], "/styles/watercolor/layers/0");
+  EXPECT_EQ((*k_diffuse)["key"], "k_diffuse");
+  EXPECT_EQ((*k_diffuse)["type"], "number");
+  EXPECT_EQ((*k_diffuse)["value"], 0.45);
+  EXPECT_FALSE((*k_diffuse)["geometry"].get<bool>());
+
+  const Json* paint = entry_at(schema, "/styles/watercolor/layers/1/paint");
+  ASSERT_NE(paint, nullptr);
+  EXPECT_EQ((*paint)["type"], "paint");
+  EXPECT_EQ((*paint)["default"], kDefaultUnlitPaint);  // an unlit layer's paint, as documented
+  EXPECT_EQ((*paint)["value"], "french_ultramarine");
+
+  const Json* follow = entry_at(schema, "/styles/watercolor/layers/1/texture/follow");
+  ASSERT_NE(follow, nullptr);
+  EXPECT_EQ((*follow)["type"], "choice");
+  EXPECT_EQ((*follow)["choices"], Json::parse(R"(["max", "min"])"));
+  EXPECT_TRUE((*follow)["geometry"].get<bool>());  // keys the LIC texture cache
+
+  const Json* subdivision = entry_at(schema, "/objects/0/subdivision");
+  ASSERT_NE(subdivision, nullptr);
+  EXPECT_EQ((*subdivision)["type"], "integer");
+  EXPECT_TRUE((*subdivision)["geometry"].get<bool>());
+  const Json* intensity = entry_at(schema, "/lights/1/intensity");
+  ASSERT_NE(intensity, nullptr);
+  EXPECT_FALSE((*intensity)["geometry"].get<bool>());
+
+  const Json* kind = entry_at(schema, "/styles/watercolor/layers/0/kind");
+  ASSERT_NE(kind, nullptr);
+  EXPECT_TRUE((*kind)["default"].is_null());  // required
+  EXPECT_EQ(entry_at(schema, "/paints"), nullptr);  // absent, and nothing to list inside
+
+  const Json* look = entry_at(schema, "/styles/watercolor/look");
+  ASSERT_NE(look, nullptr);
+  EXPECT_EQ((*look)["type"], "choice");
+  const Json* style = entry_at(schema, "/objects/0/style");
+  ASSERT_NE(style, nullptr);
+  EXPECT_EQ((*style)["type"], "choice");
+  EXPECT_EQ((*style)["choices"], Json::parse(R"(["", "watercolor"])"));
+}
+
+// The documented hard ranges (docs/scene-format.md, docs/watercolor.md) as the readers enforce them.
+TEST(ParameterSchema, HardLimitsAreTheReadersOwn) {
+  const Json schema = build_parameter_schema(demo_scene_document());
+  const Json* k_specular = entry_at(schema, "/styles/watercolor/layers/0/k_specular");
+  ASSERT_NE(k_specular, nullptr);
+  EXPECT_EQ((*k_specular)["min"], 0.0);
+  EXPECT_EQ((*k_specular)["max"], 1.0);
+  const Json* spp = entry_at(schema, "/render/spp");
+  ASSERT_NE(spp, nullptr);
+  EXPECT_EQ((*spp)["min"], 1.0);
+  EXPECT_EQ((*spp)["max"], 65536.0);
+  const Json* subdivision = entry_at(schema, "/objects/0/subdivision");
+  ASSERT_NE(subdivision, nullptr);
+  EXPECT_EQ((*subdivision)["max"], 6.0);
+  const Json* fov = entry_at(schema, "/camera/fov");
+  ASSERT_NE(fov, nullptr);
+  EXPECT_EQ((*fov)["max"], 179.0);
+  const Json* k_diffuse = entry_at(schema, "/styles/watercolor/layers/0/k_diffuse");
+  ASSERT_NE(k_diffuse, nullptr);
+  EXPECT_FALSE(k_diffuse->contains("max"));  // open above: the slider still has an end
+  EXPECT_GT((*k_diffuse)["slider_max"].get<double>(), 0.45);
+}
+
+TEST(ParameterSchema, AbsentOptionalObjectsAreOpenedUp) {
+  const Json schema = build_parameter_schema(demo_scene_document());
+  const Json* softening = entry_at(schema, "/styles/watercolor/layers/0/edge_softening");
+  ASSERT_NE(softening, nullptr);
+  EXPECT_EQ((*softening)["type"], "object");
+  EXPECT_TRUE((*softening)["value"].is_null());
+  const Json* amount = entry_at(schema, "/styles/watercolor/layers/0/edge_softening/amount");
+  ASSERT_NE(amount, nullptr);
+  EXPECT_TRUE((*amount)["value"].is_null());
+  EXPECT_EQ((*amount)["default"], 1.0);  // docs/watercolor.md: 1 when the object is given
+  // Nested two deep: texture (present) → gain_before (absent) → gain.
+  const Json* gain = entry_at(schema, "/styles/watercolor/layers/1/texture/gain_before/gain");
+  ASSERT_NE(gain, nullptr);
+  EXPECT_TRUE((*gain)["geometry"].get<bool>());
+  const Json* seeds = entry_at(schema, "/styles/watercolor/orientation/seeds");
+  ASSERT_NE(seeds, nullptr);
+  EXPECT_TRUE((*seeds)["geometry"].get<bool>());
+  // A present object says so.
+  const Json* texture = entry_at(schema, "/styles/watercolor/layers/0/texture");
+  ASSERT_NE(texture, nullptr);
+  EXPECT_TRUE((*texture)["value"].is_object());
+  // A transform (a matrix is one raw value) and, in a scene without one, the camera.
+  EXPECT_NE(entry_at(schema, "/objects/0/transform/rotate"), nullptr);
+  const Json transforms =
+      build_parameter_schema(read_scene_document(fs::path(LIMNER_SOURCE_DIR) / "examples/basics/transforms.json"));
+  const Json* matrix = entry_at(transforms, "/objects/2/transform");
+  ASSERT_NE(matrix, nullptr);
+  EXPECT_EQ((*matrix)["type"], "json");
+  const Json* uniform = entry_at(transforms, "/objects/0/transform/scale");
+  ASSERT_NE(uniform, nullptr);
+  EXPECT_EQ((*uniform)["default"], 1.0);
+  const Json framed = build_parameter_schema(document_of(R"({
+    "objects": [{"mesh": "builtin:sphere", "style": "oil"}],
+    "styles": {"oil": {"look": "painterly"}}})"));
+  const Json* camera = entry_at(framed, "/camera");
+  ASSERT_NE(camera, nullptr);
+  EXPECT_TRUE((*camera)["value"].is_null());
+  const Json* fov = entry_at(framed, "/camera/fov");
+  ASSERT_NE(fov, nullptr);
+  EXPECT_EQ((*fov)["default"], 40.0);
+  EXPECT_NE(entry_at(framed, "/styles/oil/strokes/jitter/rotation"), nullptr);
+  EXPECT_NE(entry_at(framed, "/styles/oil/depth_cue/far"), nullptr);
+  const Json* projection = entry_at(framed, "/styles/oil/uv/projection");
+  ASSERT_NE(projection, nullptr);
+  EXPECT_TRUE((*projection)["geometry"].get<bool>());
+}
+
+TEST(ParameterSchema, DefaultsFollowOtherValuesAsTheReaderDoes) {
+  const Json schema = build_parameter_schema(demo_scene_document());
+  const Json* background = entry_at(schema, "/render/background");
+  ASSERT_NE(background, nullptr);
+  EXPECT_EQ((*background)["type"], "color");
+  EXPECT_EQ((*background)["default"], "#f7f1e3");  // docs/scene-format.md: the paper
+  const Json* seed = entry_at(schema, "/styles/watercolor/layers/1/texture/seed");
+  ASSERT_NE(seed, nullptr);
+  EXPECT_EQ((*seed)["default"], 1.0);  // docs/watercolor.md: the layer's index
+  const Json* radius = entry_at(schema, "/render/filter_radius");
+  ASSERT_NE(radius, nullptr);
+  EXPECT_EQ((*radius)["default"], 1.0);  // tent
+}
+
+TEST(ParameterSchema, ObjectPaintsAreOneEntry) {
+  const Json schema = build_parameter_schema(document_of(R"({
+    "objects": [{"mesh": "builtin:sphere", "style": "wc"}],
+    "paints": {"indigo": {"K": [1.2, 1.0, 0.35], "S": [0.02, 0.02, 0.05]}},
+    "styles": {"wc": {"look": "watercolor", "layers": [
+      {"kind": "diffuse", "paint": {"over_white": "#8aa830", "over_black": "#141f05"}}]}}})"));
+  const Json* paint = entry_at(schema, "/styles/wc/layers/0/paint");
+  ASSERT_NE(paint, nullptr);
+  EXPECT_EQ((*paint)["type"], "paint");
+  EXPECT_EQ(entry_at(schema, "/styles/wc/layers/0/paint/over_white"), nullptr);
+  const Json* indigo = entry_at(schema, "/paints/indigo");
+  ASSERT_NE(indigo, nullptr);
+  EXPECT_EQ((*indigo)["type"], "paint");
+  EXPECT_EQ(entry_at(schema, "/paints/indigo/K"), nullptr);
+}
+
+TEST(ParameterSchema, TheDocumentIsNotChangedAndABadOneIsAnError) {
+  const auto document = demo_scene_document();
+  const Json before = document->root();
+  build_parameter_schema(document);
+  EXPECT_EQ(document->root(), before);
+  EXPECT_THROW(build_parameter_schema(document_of(R"({"objects": [{"mesh": "builtin:cube", "subdivison": 1}]})")),
+               Error);
+  EXPECT_EQ(ParameterRecorder::active(), nullptr);
+}
+
+TEST(ParameterSchema, TheSameDocumentGivesTheSameSchema) {
+  EXPECT_EQ(build_parameter_schema(demo_scene_document()), build_parameter_schema(demo_scene_document()));
+}
+
+ImageBuffer render_small(const std::shared_ptr<JsonDocument>& document) {
+  Json& render = document->root()["render"];
+  render["width"] = 40;
+  render["height"] = 30;
+  render["spp"] = 1;
+  const SceneDesc scene = load_scene_document(document);
+  const RenderScene render_scene(scene);
+  return render_image(render_scene, RenderOptions{});
+}
+
+void expect_same_pixels(const ImageBuffer& a, const ImageBuffer& b, const std::string& name) {
+  ASSERT_EQ(a.width(), b.width()) << name;
+  ASSERT_EQ(a.height(), b.height()) << name;
+  ASSERT_EQ(a.channel_names(), b.channel_names()) << name;
+  size_t differing = 0;
+  for (size_t i = 0; i < a.data().size(); ++i) differing += a.data()[i] != b.data()[i];
+  EXPECT_EQ(differing, 0u) << name;
+}
+
+// Writing every listed default into the document changes no pixel: the
+// defaults are what the renderer uses. (Colours are left out: "#rrggbb"
+// rounds a linear fallback.)
+TEST(ParameterSchema, WritingTheDefaultsOutChangesNoPixel) {
+  std::vector<std::pair<std::string, std::shared_ptr<JsonDocument>>> scenes = {{"demo", demo_scene_document()}};
+  for (const char* example : {"watercolor/fig06-brush-layer.json", "painterly/pigments.json", "basics/lights.json"})
+    scenes.emplace_back(example, read_scene_document(fs::path(LIMNER_SOURCE_DIR) / "examples" / example));
+  for (const auto& [name, document] : scenes) {
+    const Json schema = build_parameter_schema(document);
+    auto filled = std::make_shared<JsonDocument>(*document);
+    int written = 0;
+    for (const Json& entry : schema) {
+      const std::string type = entry["type"];
+      if (!entry["value"].is_null() || entry["default"].is_null() || type == "object" || type == "color") continue;
+      const JsonPointer group(entry["group"].get<std::string>());
+      if (!filled->root().contains(group) || !filled->root()[group].is_object()) continue;  // an absent object
+      filled->root()[JsonPointer(entry["path"].get<std::string>())] = entry["default"];
+      ++written;
+    }
+    EXPECT_GT(written, 10) << name;
+    expect_same_pixels(render_small(std::make_shared<JsonDocument>(*document)), render_small(filled), name);
+  }
+}
+
+TEST(ParameterSchema, ExplicitDefaultLayersRenderTheSame) {
+  const auto implicit_layers = document_of(R"({
+    "camera": {"position": [0, 0.4, 3.2], "look_at": [0, 0, 0], "fov": 40},
+    "objects": [{"mesh": "builtin:torus", "subdivision": 1, "style": "wc"}],
+    "styles": {"wc": {"look": "watercolor"}, "shiny": {"look": "phong"}}})");
+  const auto explicit_layers = make_watercolor_layers_explicit(*implicit_layers);
+  EXPECT_FALSE(implicit_layers->root()["styles"]["wc"].contains("layers"));  // the original is not changed
+  ASSERT_TRUE(explicit_layers->root()["styles"]["wc"].contains("layers"));
+  EXPECT_EQ(explicit_layers->root()["styles"]["wc"]["layers"], default_watercolor_layers_json());
+  EXPECT_FALSE(explicit_layers->root()["styles"]["shiny"].contains("layers"));
+  expect_same_pixels(render_small(std::make_shared<JsonDocument>(*implicit_layers)),
+                     render_small(std::make_shared<JsonDocument>(*explicit_layers)), "default layers");
+
+  // And now they can be edited.
+  const Json schema = build_parameter_schema(explicit_layers);
+  const Json* gain = entry_at(schema, "/styles/wc/layers/1/thickness_gain/gain");
+  ASSERT_NE(gain, nullptr);
+  EXPECT_EQ((*gain)["value"], 0.65);
+  EXPECT_EQ(entry_at(build_parameter_schema(implicit_layers), "/styles/wc/layers/0/kind"), nullptr);
+}
+
+}  // namespace
+}  // namespace limner

@@ -8,19 +8,14 @@
 
 namespace limner {
 
-namespace {
+constinit thread_local ParameterRecorder* detail::active_parameter_recorder = nullptr;
 
-thread_local ParameterRecorder* t_active = nullptr;
-
-}  // namespace
-
-ParameterRecorder* ParameterRecorder::active() { return t_active; }
-
-ScopedParameterRecording::ScopedParameterRecording(ParameterRecorder& recorder) : previous_(t_active) {
-  t_active = &recorder;
+ScopedParameterRecording::ScopedParameterRecording(ParameterRecorder& recorder)
+    : previous_(detail::active_parameter_recorder) {
+  detail::active_parameter_recorder = &recorder;
 }
 
-ScopedParameterRecording::~ScopedParameterRecording() { t_active = previous_; }
+ScopedParameterRecording::~ScopedParameterRecording() { detail::active_parameter_recorder = previous_; }
 
 void record_parameter(const Parameters& owner, const std::string& key, const std::string& type, Json fallback,
                       std::optional<double> min, std::optional<double> max, const std::vector<std::string>& choices) {

@@ -30,10 +30,18 @@ struct RecordedParameter {
   bool present = false;                 // whether the key is in the document read
 };
 
+class ParameterRecorder;
+
+namespace detail {
+// constinit: no dynamic initialisation, so reading it is a plain TLS load
+// (no call to a thread_local init wrapper) in every translation unit.
+extern constinit thread_local ParameterRecorder* active_parameter_recorder;
+}  // namespace detail
+
 class ParameterRecorder {
  public:
   // The recorder of the current thread's innermost recording, or nullptr.
-  static ParameterRecorder* active();
+  static ParameterRecorder* active() { return detail::active_parameter_recorder; }
 
   void record(RecordedParameter parameter) { parameters_.push_back(std::move(parameter)); }
   // In the order read; a key read twice appears twice.

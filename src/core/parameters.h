@@ -2,7 +2,8 @@
 // ParameterDictionary and Mitsuba's Properties: every key a component reads is
 // recorded, and `finish()` reports the keys nobody read (typos) with a
 // "did you mean" suggestion. Values are checked for type and range with the
-// value's file location.
+// value's file location. While a ParameterRecorder is active on the thread
+// (core/parameter_recorder.h), every getter also reports what it read.
 #pragma once
 
 #include "core/color.h"

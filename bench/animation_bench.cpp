@@ -9,6 +9,7 @@
 // mean and the slowest of the other 47, their ratio, the preparation cache's
 // counts and the peak resident memory (getrusage ru_maxrss).
 #include "look/surface_preparation.h"
+#include "render/embree_mesh_cache.h"
 #include "render/render_mesh_cache.h"
 #include "render/renderer.h"
 #include "scene/scene_loader.h"
@@ -42,6 +43,7 @@ void bench_turntable() {
   const Animation animation = read_scene_animation(*base, overrides);
   clear_surface_cache();
   clear_render_mesh_cache();
+  clear_embree_mesh_cache();
 
   std::vector<FrameTime> times;
   for (int frame = animation.first_frame; frame < animation.first_frame + 48; ++frame) {

@@ -16,6 +16,7 @@
 #include "geometry/direction_field.h"
 #include "look/surface_preparation.h"
 #include "look/watercolor_look.h"
+#include "render/embree_mesh_cache.h"
 #include "render/render_mesh_cache.h"
 #include "render/renderer.h"
 #include "scene/builtin_meshes.h"
@@ -91,6 +92,7 @@ void bench_preparation(const char* label, const std::vector<std::string>& overri
       [&] {
         clear_surface_cache();
         clear_render_mesh_cache();
+        clear_embree_mesh_cache();
         const RenderScene render_scene(scene);
         triangles = render_scene.objects()[0].prepared.render_mesh->triangle_count();
       },

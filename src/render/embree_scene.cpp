@@ -37,18 +37,18 @@ EmbreeDevice::~EmbreeDevice() {
   if (device_) rtcReleaseDevice(device_);
 }
 
-EmbreeScene::EmbreeScene(std::shared_ptr<EmbreeDevice> device) : device_(std::move(device)) {
-  top_ = rtcNewScene(device_->get());
+std::shared_ptr<EmbreeDevice> shared_embree_device() {
+  static std::mutex mutex;
+  static std::shared_ptr<EmbreeDevice> device;
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (!device) device = std::make_shared<EmbreeDevice>();
+  return device;
 }
 
-EmbreeScene::~EmbreeScene() {
-  for (RTCScene scene : mesh_scenes_) rtcReleaseScene(scene);
-  if (top_) rtcReleaseScene(top_);
-}
-
-unsigned EmbreeScene::add_mesh(const TriangleMesh& mesh) {
-  RTCScene scene = rtcNewScene(device_->get());
-  rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
+EmbreeMeshScene::EmbreeMeshScene(std::shared_ptr<EmbreeDevice> device, const TriangleMesh& mesh)
+    : device_(std::move(device)) {
+  scene_ = rtcNewScene(device_->get());
+  rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
   RTCGeometry geometry = rtcNewGeometry(device_->get(), RTC_GEOMETRY_TYPE_TRIANGLE);
   // New (Embree-owned) buffers are padded as Embree's SIMD loads require.
   auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
@@ -59,17 +59,37 @@ unsigned EmbreeScene::add_mesh(const TriangleMesh& mesh) {
   for (size_t i = 0; i < mesh.triangles.size(); ++i)
     for (int k = 0; k < 3; ++k) indices[3 * i + k] = unsigned(mesh.triangles[i][k]);
   rtcCommitGeometry(geometry);
-  rtcAttachGeometry(scene, geometry);
+  rtcAttachGeometry(scene_, geometry);
   rtcReleaseGeometry(geometry);
-  rtcCommitScene(scene);
-  mesh_scenes_.push_back(scene);
+  rtcCommitScene(scene_);
   device_->check();
+}
+
+EmbreeMeshScene::~EmbreeMeshScene() {
+  if (scene_) rtcReleaseScene(scene_);
+}
+
+EmbreeScene::EmbreeScene(std::shared_ptr<EmbreeDevice> device) : device_(std::move(device)) {
+  top_ = rtcNewScene(device_->get());
+}
+
+EmbreeScene::~EmbreeScene() {
+  if (top_) rtcReleaseScene(top_);
+}
+
+unsigned EmbreeScene::add_mesh(const TriangleMesh& mesh) {
+  return add_mesh(std::make_shared<const EmbreeMeshScene>(device_, mesh));
+}
+
+unsigned EmbreeScene::add_mesh(std::shared_ptr<const EmbreeMeshScene> mesh) {
+  if (!mesh || mesh->device() != device_) throw_render_error("an Embree mesh scene was added to a scene of another device");
+  mesh_scenes_.push_back(std::move(mesh));
   return unsigned(mesh_scenes_.size() - 1);
 }
 
 unsigned EmbreeScene::add_instance(unsigned mesh_id, const Mat4f& object_to_world) {
   RTCGeometry instance = rtcNewGeometry(device_->get(), RTC_GEOMETRY_TYPE_INSTANCE);
-  rtcSetGeometryInstancedScene(instance, mesh_scenes_.at(mesh_id));
+  rtcSetGeometryInstancedScene(instance, mesh_scenes_.at(mesh_id)->get());
   rtcSetGeometryTransform(instance, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, object_to_world.data());
   rtcCommitGeometry(instance);
   const unsigned id = instance_count_++;

@@ -32,6 +32,26 @@ class EmbreeDevice {
   mutable std::string error_;
 };
 
+// The process's Embree device: Embree wants one per application, and making
+// one starts threads and costs time that every re-render would pay again.
+std::shared_ptr<EmbreeDevice> shared_embree_device();
+
+// One mesh's acceleration structure (a BVH in object space), built once and
+// shared by every top-level scene that instances it.
+class EmbreeMeshScene {
+ public:
+  EmbreeMeshScene(std::shared_ptr<EmbreeDevice> device, const TriangleMesh& mesh);
+  ~EmbreeMeshScene();
+  EmbreeMeshScene(const EmbreeMeshScene&) = delete;
+  EmbreeMeshScene& operator=(const EmbreeMeshScene&) = delete;
+  RTCScene get() const { return scene_; }
+  const std::shared_ptr<EmbreeDevice>& device() const { return device_; }
+
+ private:
+  std::shared_ptr<EmbreeDevice> device_;
+  RTCScene scene_ = nullptr;
+};
+
 struct RayHit {
   bool hit = false;
   float t = 0.0f;
@@ -49,6 +69,8 @@ class EmbreeScene {
 
   // Adds a mesh (object space) and returns its id for add_instance.
   unsigned add_mesh(const TriangleMesh& mesh);
+  // The same for a mesh already built (it must belong to this scene's device).
+  unsigned add_mesh(std::shared_ptr<const EmbreeMeshScene> mesh);
   // Instances mesh `mesh_id` with `object_to_world`; instance ids are 0, 1, 2… in call order.
   unsigned add_instance(unsigned mesh_id, const Mat4f& object_to_world);
   void commit();
@@ -59,7 +81,7 @@ class EmbreeScene {
  private:
   std::shared_ptr<EmbreeDevice> device_;
   RTCScene top_ = nullptr;
-  std::vector<RTCScene> mesh_scenes_;
+  std::vector<std::shared_ptr<const EmbreeMeshScene>> mesh_scenes_;
   unsigned instance_count_ = 0;
 };
 

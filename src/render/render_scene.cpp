@@ -1,5 +1,6 @@
 #include "render/render_scene.h"
 
+#include "render/embree_mesh_cache.h"
 #include "render/render_mesh_cache.h"
 
 #include <tbb/parallel_for.h>
@@ -82,7 +83,7 @@ RenderScene::RenderScene(const SceneDesc& scene, const RenderSceneOptions& optio
   });
   for (size_t k = 0; k < keys.size(); ++k) render_meshes[keys[k]] = made[k];
 
-  device_ = std::make_shared<EmbreeDevice>();
+  device_ = shared_embree_device();
   embree_ = std::make_unique<EmbreeScene>(device_);
   std::map<const TriangleMesh*, unsigned> mesh_ids;
   Vec3f lower = Vec3f::Constant(std::numeric_limits<float>::infinity()), upper = -lower;
@@ -91,7 +92,9 @@ RenderScene::RenderScene(const SceneDesc& scene, const RenderSceneOptions& optio
     target.prepared.render_mesh = render_meshes[{object.mesh.get(), object.subdivision}];
     const TriangleMesh* mesh = target.prepared.render_mesh.get();
     auto id = mesh_ids.find(mesh);
-    if (id == mesh_ids.end()) id = mesh_ids.emplace(mesh, embree_->add_mesh(*mesh)).first;
+    // Built once per process: an unchanged mesh is not built again for the next frame or edit.
+    if (id == mesh_ids.end())
+      id = mesh_ids.emplace(mesh, embree_->add_mesh(cached_embree_mesh(target.prepared.render_mesh))).first;
     embree_->add_instance(id->second, target.object_to_world);
     Vec3f mesh_lower, mesh_upper;
     mesh->bounds(mesh_lower, mesh_upper);

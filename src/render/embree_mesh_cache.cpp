@@ -1,0 +1,59 @@
+#include "render/embree_mesh_cache.h"
+
+#include <map>
+#include <mutex>
+
+namespace limner {
+
+namespace {
+
+struct Entry {
+  std::shared_ptr<const TriangleMesh> mesh;
+  std::shared_ptr<const EmbreeMeshScene> bvh;
+};
+
+struct Cache {
+  std::mutex mutex;
+  std::map<const TriangleMesh*, Entry> entries;
+  EmbreeMeshCacheStats stats;
+};
+
+Cache& cache() {
+  static Cache instance;
+  return instance;
+}
+
+}  // namespace
+
+std::shared_ptr<const EmbreeMeshScene> cached_embree_mesh(const std::shared_ptr<const TriangleMesh>& mesh) {
+  Cache& c = cache();
+  const std::lock_guard<std::mutex> lock(c.mutex);
+  const auto found = c.entries.find(mesh.get());
+  if (found != c.entries.end()) {
+    ++c.stats.reuses;
+    return found->second.bvh;
+  }
+  for (auto it = c.entries.begin(); it != c.entries.end();)
+    it = it->second.mesh.use_count() == 1 ? c.entries.erase(it) : std::next(it);
+  auto bvh = std::make_shared<const EmbreeMeshScene>(shared_embree_device(), *mesh);
+  c.entries.emplace(mesh.get(), Entry{mesh, bvh});
+  ++c.stats.builds;
+  return bvh;
+}
+
+EmbreeMeshCacheStats embree_mesh_cache_stats() {
+  Cache& c = cache();
+  const std::lock_guard<std::mutex> lock(c.mutex);
+  EmbreeMeshCacheStats stats = c.stats;
+  stats.meshes = c.entries.size();
+  return stats;
+}
+
+void clear_embree_mesh_cache() {
+  Cache& c = cache();
+  const std::lock_guard<std::mutex> lock(c.mutex);
+  c.entries.clear();
+  c.stats = {};
+}
+
+}  // namespace limner

@@ -48,6 +48,10 @@ class Look {
 
   virtual std::vector<AovChannel> aov_channels() const { return {}; }
 
+  // What each layer of the stacks shade() makes is, bottom first (for the
+  // preview's layer breakdown: RenderOptions::solo_layer indexes this list).
+  virtual std::vector<std::string> layer_names() const = 0;
+
   // View-independent work for one object (curvature, textures…); called once
   // per object before any shade() and may run concurrently for different objects.
   virtual void prepare(const PreparedObject& object) { (void)object; }

@@ -122,6 +122,23 @@ std::vector<AovChannel> PainterlyLook::aov_channels() const {
   return channels;
 }
 
+std::vector<std::string> PainterlyLook::layer_names() const {
+  const PainterlyParameters& p = parameters_;
+  std::vector<std::string> names;
+  const bool km = p.compositing == Compositing::KubelkaMunk;
+  if (km) {
+    names.push_back("ground: base colour, underpainting and outline as one paint");
+  } else {
+    names.push_back("base colour");
+    names.push_back("underpainting");
+    if (!p.outline.above_strokes) names.push_back("outline");
+  }
+  for (int k = 1; k <= p.strokes.layers; ++k)
+    names.push_back("stroke layer " + std::to_string(k) + " (" + std::to_string(k) + "x" + std::to_string(k) + " tiles)");
+  if (!km && p.outline.above_strokes) names.push_back("outline");
+  return names;
+}
+
 void PainterlyLook::prepare(const PreparedObject& object) {
   if (!object.render_mesh) return;
   if (parameters_.uv.kind == UvProjectionKind::Mesh && !object.render_mesh->has_uvs()) {

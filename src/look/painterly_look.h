@@ -38,6 +38,7 @@ class PainterlyLook final : public Look {
   // painterly_uv, painterly_N, underpainting.alpha/.color, outline.alpha/.color,
   // then layerK.alpha and layerK.color for each stroke layer K = 1..N.
   std::vector<AovChannel> aov_channels() const override;
+  std::vector<std::string> layer_names() const override;
   // Fits the UV projection to the object; `projection: "mesh"` on a mesh
   // without texture coordinates is a BadInput error at the style naming the object.
   void prepare(const PreparedObject& object) override;

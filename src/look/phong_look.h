@@ -22,6 +22,7 @@ class PhongLook final : public Look {
  public:
   explicit PhongLook(const PhongParameters& parameters) : parameters_(parameters) {}
   std::string name() const override { return "phong"; }
+  std::vector<std::string> layer_names() const override { return {"Phong shading"}; }
   void shade(const ShadingPoint& point, std::span<const LightSample> lights, ShadeResult& result) const override;
 
   // The shaded colour alone, shared with tests.

@@ -33,6 +33,16 @@ std::vector<AovChannel> WatercolorLook::aov_channels() const {
   return channels;
 }
 
+std::vector<std::string> WatercolorLook::layer_names() const {
+  std::vector<std::string> names;
+  for (size_t i = 0; i < parameters_.layers.size(); ++i) {
+    const WatercolorLayer& layer = parameters_.layers[i];
+    const char* kind = layer.kind == LayerKind::Diffuse ? "diffuse" : layer.kind == LayerKind::Unlit ? "unlit" : "brush";
+    names.push_back(std::string(kind) + " wash of " + layer.paint.name);
+  }
+  return names;
+}
+
 void WatercolorLook::prepare(const PreparedObject& object) {
   auto state = std::make_shared<ObjectState>();
   state->surface = prepare_object_surface(object, parameters_.orientation);

@@ -29,6 +29,7 @@ class WatercolorLook final : public Look {
 
   std::string name() const override { return "watercolor"; }
   std::vector<AovChannel> aov_channels() const override;
+  std::vector<std::string> layer_names() const override;
   void prepare(const PreparedObject& object) override;
   void shade(const ShadingPoint& point, std::span<const LightSample> lights, ShadeResult& result) const override;
 

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <limits>
 #include <map>
+#include <optional>
 
 namespace limner {
 
@@ -178,15 +179,41 @@ Vec3f geometric_normal_facing(const RenderScene& scene, const Ray& ray, const Ra
   return Ng.dot(ray.direction) < 0.0f ? Ng : Vec3f(-Ng);
 }
 
+// The image a render makes: the scene's settings with the options' size and samples.
+struct ImageSettings {
+  RenderSettings settings;
+  std::optional<Camera> resized_camera;  // set when the size differs from the scene's
+
+  const Camera& camera(const RenderScene& scene) const { return resized_camera ? *resized_camera : scene.camera(); }
+};
+
+ImageSettings image_settings(const RenderScene& scene, const RenderOptions& options) {
+  ImageSettings image{scene.desc().render, std::nullopt};
+  RenderSettings& settings = image.settings;
+  if (options.spp > 0) settings.spp = options.spp;
+  const bool resized = (options.width > 0 && options.width != settings.width) ||
+                       (options.height > 0 && options.height != settings.height);
+  if (options.width > 0) settings.width = options.width;
+  if (options.height > 0) settings.height = options.height;
+  if (resized) image.resized_camera.emplace(scene.desc().camera, settings.width, settings.height);
+  return image;
+}
+
 template <typename TileFunction>
-void for_each_tile(const RenderScene& scene, const RenderOptions& options, TileFunction&& tile_function) {
-  const int width = scene.desc().render.width, height = scene.desc().render.height;
+void for_each_tile(const RenderSettings& settings, const RenderOptions& options, TileFunction&& tile_function) {
+  const int width = settings.width, height = settings.height;
   const int tile = std::max(1, options.tile_size);
   const int tiles_x = (width + tile - 1) / tile, tiles_y = (height + tile - 1) / tile;
+  std::atomic<bool> cancelled{false};
   auto run = [&] {
     tbb::parallel_for(tbb::blocked_range2d<int>(0, tiles_y, 1, 0, tiles_x, 1), [&](const tbb::blocked_range2d<int>& r) {
       for (int ty = r.rows().begin(); ty < r.rows().end(); ++ty)
         for (int tx = r.cols().begin(); tx < r.cols().end(); ++tx) {
+          if (cancelled.load(std::memory_order_relaxed)) return;
+          if (options.cancelled && options.cancelled()) {
+            cancelled = true;
+            return;
+          }
           const int x0 = tx * tile, y0 = ty * tile;
           const int x1 = std::min(width, x0 + tile), y1 = std::min(height, y0 + tile);
           tile_function(x0, y0, x1, y1);
@@ -200,6 +227,17 @@ void for_each_tile(const RenderScene& scene, const RenderOptions& options, TileF
   } else {
     run();
   }
+  if (cancelled) throw RenderCancelled();
+}
+
+// The layer breakdown: `layer` alone, as if painted on bare paper.
+void keep_only_layer(LayerStack& stack, size_t layer) {
+  if (layer >= stack.layers.size()) {
+    stack.layers.clear();
+    return;
+  }
+  if (layer > 0) stack.layers.front() = stack.layers[layer];
+  stack.layers.resize(1);
 }
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
@@ -210,7 +248,9 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 ImageBuffer render_image(const RenderScene& scene, const RenderOptions& options, RenderStats* stats) {
   const auto start = std::chrono::steady_clock::now();
-  const RenderSettings& settings = scene.desc().render;
+  const ImageSettings image = image_settings(scene, options);
+  const RenderSettings& settings = image.settings;
+  const Camera& camera = image.camera(scene);
   const FilmLayout layout = make_film_layout(scene, options.aovs);
   ImageBuffer film(settings.width, settings.height, layout.channel_names);
   const PixelSampler sampler(settings.spp, settings.seed, options.frame, settings.filter, settings.filter_radius);
@@ -219,7 +259,7 @@ ImageBuffer render_image(const RenderScene& scene, const RenderOptions& options,
   std::vector<int> aov_size_of_object;  // the look's AOV float count, per object (no map lookup per sample)
   for (const RenderObject& object : scene.objects()) aov_size_of_object.push_back(layout.look_aov_sizes.at(object.look));
 
-  for_each_tile(scene, options, [&](int x0, int y0, int x1, int y1) {
+  for_each_tile(settings, options, [&](int x0, int y0, int x1, int y1) {
     ShadingPoint point;
     ShadeResult result;
     std::vector<LightSample> lights;
@@ -232,7 +272,7 @@ ImageBuffer render_image(const RenderScene& scene, const RenderOptions& options,
         pixel.first_object = 0.0f;
         for (int s = 0; s < settings.spp; ++s) {
           const Vec2f offset = sampler.offset(x, y, s);
-          const Ray ray = scene.camera().generate_ray(float(x) + 0.5f + offset.x(), float(y) + 0.5f + offset.y());
+          const Ray ray = camera.generate_ray(float(x) + 0.5f + offset.x(), float(y) + 0.5f + offset.y());
           const RayHit hit = scene.embree().intersect(ray.origin, ray.direction, 0.0f, std::numeric_limits<float>::infinity());
           if (!hit.hit) continue;
           const Vec3f Ng_facing = make_shading_point(scene, ray, hit, options.frame, point);
@@ -240,6 +280,7 @@ ImageBuffer render_image(const RenderScene& scene, const RenderOptions& options,
           const Look& look = *scene.objects()[hit.instance].look;
           result.aov.assign(aov_size_of_object[hit.instance], 0.0f);
           look.shade(point, lights, result);
+          if (options.solo_layer >= 0) keep_only_layer(result.stack, size_t(options.solo_layer));
           const float coverage = clamp01(result.stack.coverage);
           const Rgb color = composite(result.stack, settings.paper);
           for (int c = 0; c < 3; ++c) pixel.sums[c] += color[c] * coverage;
@@ -285,17 +326,19 @@ ImageBuffer render_image(const RenderScene& scene, const RenderOptions& options,
 
 uint64_t trace_visibility_only(const RenderScene& scene, const RenderOptions& options, RenderStats* stats) {
   const auto start = std::chrono::steady_clock::now();
-  const RenderSettings& settings = scene.desc().render;
+  const ImageSettings image = image_settings(scene, options);
+  const RenderSettings& settings = image.settings;
+  const Camera& camera = image.camera(scene);
   const PixelSampler sampler(settings.spp, settings.seed, options.frame, settings.filter, settings.filter_radius);
   std::atomic<uint64_t> hits{0}, shadow_rays{0};
-  for_each_tile(scene, options, [&](int x0, int y0, int x1, int y1) {
+  for_each_tile(settings, options, [&](int x0, int y0, int x1, int y1) {
     std::vector<LightSample> lights;
     uint64_t tile_hits = 0, tile_shadow_rays = 0;
     for (int y = y0; y < y1; ++y)
       for (int x = x0; x < x1; ++x)
         for (int s = 0; s < settings.spp; ++s) {
           const Vec2f offset = sampler.offset(x, y, s);
-          const Ray ray = scene.camera().generate_ray(float(x) + 0.5f + offset.x(), float(y) + 0.5f + offset.y());
+          const Ray ray = camera.generate_ray(float(x) + 0.5f + offset.x(), float(y) + 0.5f + offset.y());
           const RayHit hit = scene.embree().intersect(ray.origin, ray.direction, 0.0f, std::numeric_limits<float>::infinity());
           if (!hit.hit) continue;
           ++tile_hits;

@@ -21,6 +21,21 @@ struct RenderOptions {
   // Called from worker threads with the number of pixels finished since the last call.
   std::function<void(int64_t pixels)> on_progress;
   int tile_size = 32;
+  // Another image size or sample count than the scene's (0 = the scene's): the
+  // preview server's low-resolution levels. The camera keeps its framing.
+  int width = 0, height = 0, spp = 0;
+  // Polled before each tile; once it returns true the render stops and
+  // render_image throws RenderCancelled (a newer edit made it stale).
+  std::function<bool()> cancelled;
+  // >= 0: only this layer of every object's paint stack is composited over the
+  // paper (a layer breakdown, Lum & Ma 2001 Fig. 5, Pal 2004 Fig. 19); a stack
+  // with fewer layers leaves bare paper.
+  int solo_layer = -1;
+};
+
+// Thrown by render_image when RenderOptions::cancelled said so.
+struct RenderCancelled : std::exception {
+  const char* what() const noexcept override { return "render cancelled"; }
 };
 
 struct RenderStats {

@@ -1,0 +1,122 @@
+// The render options the preview server relies on: another size and sample
+// count than the scene's, cancelling between tiles, a paint layer alone, and
+// the Embree BVH cache that lets a re-render skip building the BVH again.
+#include "render/embree_mesh_cache.h"
+#include "render/render_scene.h"
+#include "render/renderer.h"
+#include "scene/builtin_meshes.h"
+#include "scene/scene_loader.h"
+#include "support/test_scene.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+
+namespace limner {
+namespace {
+
+const char* kScene = R"({
+  "render": {"width": 48, "height": 36, "spp": 3, "paper": "#f0e8d8"},
+  "camera": {"position": [0, 0, 4], "look_at": [0, 0, 0], "fov": 40},
+  "objects": [{"mesh": "builtin:sphere", "style": "wash"}],
+  "styles": {"wash": {"look": "watercolor", "layers": [
+    {"kind": "diffuse", "paint": "hansa_yellow"}, {"kind": "unlit", "paint": "french_ultramarine"}]}}
+})";
+
+bool same_pixels(const ImageBuffer& a, const ImageBuffer& b) {
+  return a.width() == b.width() && a.height() == b.height() && a.data() == b.data();
+}
+
+TEST(PreviewRenderOptions, ASizeAndSampleOverrideEqualsASceneOfThatSize) {
+  const SceneDesc scene = testing::scene_from_json(kScene);
+  const RenderScene render_scene(scene);
+  RenderOptions options;
+  options.width = 24;
+  options.height = 18;
+  options.spp = 2;
+  const ImageBuffer overridden = render_image(render_scene, options);
+  const SceneDesc smaller = testing::scene_from_json(kScene, {"render.width=24", "render.height=18", "render.spp=2"});
+  const RenderScene smaller_scene(smaller);
+  EXPECT_TRUE(same_pixels(overridden, render_image(smaller_scene, RenderOptions{})));
+  // Overrides equal to the scene's own settings change nothing.
+  RenderOptions same;
+  same.width = 48;
+  same.height = 36;
+  same.spp = 3;
+  EXPECT_TRUE(same_pixels(render_image(render_scene, same), render_image(render_scene, RenderOptions{})));
+}
+
+TEST(PreviewRenderOptions, CancellingStopsBetweenTiles) {
+  const SceneDesc scene = testing::scene_from_json(kScene);
+  const RenderScene render_scene(scene);
+  RenderOptions options;
+  options.tile_size = 8;  // 6 × 5 tiles
+  options.threads = 1;
+  std::atomic<int> polls{0};
+  std::atomic<int64_t> pixels{0};
+  options.cancelled = [&] { return ++polls > 3; };
+  options.on_progress = [&](int64_t count) { pixels += count; };
+  EXPECT_THROW(render_image(render_scene, options), RenderCancelled);
+  EXPECT_EQ(pixels.load(), 3 * 8 * 8);  // the three tiles before the fourth poll, and no more
+  options.cancelled = [] { return false; };
+  EXPECT_NO_THROW(render_image(render_scene, options));
+}
+
+TEST(PreviewRenderOptions, ALayerAloneIsThatLayerOverThePaper) {
+  // Only layer 1 in the scene itself against layer 1 alone by the option:
+  // the same paint stack, so the same pixels.
+  const SceneDesc scene = testing::scene_from_json(kScene);
+  const RenderScene render_scene(scene);
+  RenderOptions solo;
+  solo.solo_layer = 1;
+  const ImageBuffer alone = render_image(render_scene, solo);
+  const std::string only_unlit = R"({
+    "render": {"width": 48, "height": 36, "spp": 3, "paper": "#f0e8d8"},
+    "camera": {"position": [0, 0, 4], "look_at": [0, 0, 0], "fov": 40},
+    "objects": [{"mesh": "builtin:sphere", "style": "wash"}],
+    "styles": {"wash": {"look": "watercolor", "layers": [
+      {"kind": "unlit", "paint": "french_ultramarine", "texture": {"seed": 1}}]}}
+  })";
+  const SceneDesc unlit_scene = testing::scene_from_json(only_unlit);
+  const RenderScene unlit_render(unlit_scene);
+  EXPECT_TRUE(same_pixels(alone, render_image(unlit_render, RenderOptions{})));
+  // A layer no stack has leaves bare paper wherever the sphere is.
+  RenderOptions missing;
+  missing.solo_layer = 7;
+  const ImageBuffer bare = render_image(render_scene, missing);
+  const Rgb paper = scene.render.paper;
+  const float* centre = bare.pixel(24, 18);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(centre[c], paper[c], 1e-5f);
+  EXPECT_NEAR(centre[3], 1.0f, 1e-6f);
+  // The looks name their layers for the page.
+  EXPECT_EQ(render_scene.looks().front()->layer_names().size(), 2u);
+}
+
+TEST(EmbreeMeshCache, AMeshIsBuiltOnceAndDroppedWhenNobodyHoldsIt) {
+  clear_embree_mesh_cache();
+  const std::shared_ptr<const TriangleMesh> sphere = builtin_mesh("sphere", SourceLocation{});
+  const auto first = cached_embree_mesh(sphere);
+  const auto again = cached_embree_mesh(sphere);
+  EXPECT_EQ(first.get(), again.get());
+  EXPECT_EQ(embree_mesh_cache_stats().builds, 1u);
+  EXPECT_EQ(embree_mesh_cache_stats().reuses, 1u);
+  // Two scenes of the same meshes share their BVHs.
+  const SceneDesc scene = testing::scene_from_json(kScene);
+  const uint64_t builds = embree_mesh_cache_stats().builds;
+  { const RenderScene one(scene); }
+  { const RenderScene two(scene); }
+  EXPECT_LE(embree_mesh_cache_stats().builds, builds + 1);
+  // A mesh only the cache holds is dropped when the next one is built.
+  {
+    auto temporary = std::make_shared<TriangleMesh>(*sphere);
+    cached_embree_mesh(temporary);
+  }
+  const size_t held = embree_mesh_cache_stats().meshes;
+  cached_embree_mesh(builtin_mesh("torus", SourceLocation{}));
+  EXPECT_EQ(embree_mesh_cache_stats().meshes, held);  // one dropped, one added
+  clear_embree_mesh_cache();
+  EXPECT_EQ(embree_mesh_cache_stats().meshes, 0u);
+}
+
+}  // namespace
+}  // namespace limner

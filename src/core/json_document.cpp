@@ -145,6 +145,26 @@ SourceLocation JsonDocument::locate(const JsonPointer& pointer) const {
   }
 }
 
+void JsonDocument::confine_files_to(const std::filesystem::path& folder) {
+  std::error_code error;
+  confined_to_ = std::filesystem::weakly_canonical(std::filesystem::absolute(folder), error);
+  if (error) confined_to_ = std::filesystem::absolute(folder).lexically_normal();
+}
+
+std::filesystem::path JsonDocument::resolve_file(const std::string& path, const SourceLocation& where) const {
+  namespace fs = std::filesystem;
+  const fs::path file = fs::path(path).is_absolute() ? fs::path(path) : directory_ / path;
+  if (confined_to_.empty()) return file;
+  std::error_code error;
+  fs::path resolved = fs::weakly_canonical(fs::absolute(file), error);
+  if (error) resolved = fs::absolute(file).lexically_normal();
+  const fs::path inside = resolved.lexically_relative(confined_to_);
+  if (inside.empty() || *inside.begin() == "..")
+    throw_input_error(where, "'" + path + "' is outside the scene's folder " + confined_to_.string() +
+                                 "; the preview server reads only files inside it");
+  return resolved;
+}
+
 void JsonDocument::mark_override(const JsonPointer& pointer, const std::string& origin) {
   const std::string key = pointer.to_string();
   // Whatever was recorded below the replaced value describes text that is gone.

@@ -35,6 +35,15 @@ class JsonDocument {
   // Folder that relative paths (meshes, brushes, imports) are resolved against.
   const std::filesystem::path& directory() const { return directory_; }
 
+  // Confines every file the scene names (meshes, imports, brush images) to
+  // `folder` and below: the preview server must not read outside the scene's
+  // folder. Copies of the document keep the confinement.
+  void confine_files_to(const std::filesystem::path& folder);
+  // A file the scene names, resolved against directory(). When confined, a
+  // path that leaves the folder (after "..", symbolic links) is a BadInput
+  // error at `where`.
+  std::filesystem::path resolve_file(const std::string& path, const SourceLocation& where) const;
+
   // Location of the value at `pointer`; for a value that has no recorded
   // position (added by code or --set) the nearest recorded ancestor's, or the
   // override origin if the value came from --set. `path` is filled in the
@@ -61,6 +70,7 @@ class JsonDocument {
   Json root_;
   std::string file_label_;
   std::filesystem::path directory_;
+  std::filesystem::path confined_to_;  // empty: not confined
   std::map<std::string, Position> positions_;   // JSON pointer string → position of the value
   std::map<std::string, std::string> overrides_;  // JSON pointer string → --set origin
   friend class JsonPositionScanner;

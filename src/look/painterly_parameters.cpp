@@ -119,7 +119,10 @@ std::vector<std::shared_ptr<const BrushImage>> read_brushes(const Parameters& pa
     const SourceLocation where = params.document()->locate(pointer / i);
     if (!value[i].is_string())
       throw_input_error(where, key + "[" + std::to_string(i) + "] must be a string (\"builtin:NAME\" or an image path)");
-    brushes.push_back(find_brush(value[i].get<std::string>(), directory, where));
+    const std::string reference = value[i].get<std::string>();
+    // Checked so that the preview server can confine brush files to the scene's folder.
+    if (reference.rfind("builtin:", 0) != 0) params.document()->resolve_file(reference, where);
+    brushes.push_back(find_brush(reference, directory, where));
   }
   return brushes;
 }

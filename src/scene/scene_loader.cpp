@@ -215,7 +215,7 @@ class MeshFileCache {
   std::map<std::string, ImportedScene> files_;
 };
 
-void read_objects(const Parameters& root, const fs::path& directory, MeshFileCache& files, std::vector<ObjectDesc>& out) {
+void read_objects(const Parameters& root, const JsonDocument& document, MeshFileCache& files, std::vector<ObjectDesc>& out) {
   if (!root.has("objects")) return;
   const std::vector<Parameters> objects = root.child_array("objects");
   for (size_t i = 0; i < objects.size(); ++i) {
@@ -244,7 +244,7 @@ void read_objects(const Parameters& root, const fs::path& directory, MeshFileCac
       add(builtin_mesh(builtin, mesh_where), builtin, Mat4f::Identity(), mesh);
       continue;
     }
-    const fs::path file = fs::path(mesh).is_absolute() ? fs::path(mesh) : directory / mesh;
+    const fs::path file = document.resolve_file(mesh, mesh_where);
     const ImportedScene& imported = files.get(file, mesh_where);
     if (imported.objects.empty()) throw_input_error(mesh_where, "mesh file '" + mesh + "' contains no triangle mesh");
     for (size_t k = 0; k < imported.objects.size(); ++k) {
@@ -345,14 +345,14 @@ SceneDesc load_scene_document(std::shared_ptr<JsonDocument> document, const std:
     else
       root.fail("import", "import must be a file path or an array of file paths");
     for (const std::string& path : imports) {
-      const fs::path file = fs::path(path).is_absolute() ? fs::path(path) : document->directory() / path;
+      const fs::path file = document->resolve_file(path, root.location("import"));
       const ImportedScene& imported = files.get(file, root.location("import"));
       scene.objects.insert(scene.objects.end(), imported.objects.begin(), imported.objects.end());
       imported_cameras.insert(imported_cameras.end(), imported.cameras.begin(), imported.cameras.end());
       scene.lights.insert(scene.lights.end(), imported.lights.begin(), imported.lights.end());
     }
   }
-  read_objects(root, document->directory(), files, scene.objects);
+  read_objects(root, *document, files, scene.objects);
   if (scene.objects.empty()) throw_input_error(document->locate(JsonPointer()), "the scene has no objects to render");
 
   if (root.has("lights")) {
@@ -436,7 +436,7 @@ Animation read_scene_animation(const JsonDocument& base, const std::vector<std::
   }
   double duration = 0.0;
   for (const std::string& path : imports) {
-    const fs::path file = fs::path(path).is_absolute() ? fs::path(path) : document->directory() / path;
+    const fs::path file = document->resolve_file(path, document->locate(JsonPointer("/import")));
     std::error_code error;
     if (!is_gltf(file) || !fs::exists(file, error)) continue;  // the scene load reports it
     const std::shared_ptr<const ImportedScene> imported =

@@ -43,6 +43,8 @@ find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 # One library per module would be the purist layout; one static library keeps
 # link lines short while folders keep the one-way module boundaries.
@@ -54,14 +56,35 @@ file(GLOB_RECURSE LIMNER_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/src/pigment/*.cpp
   ${CMAKE_SOURCE_DIR}/src/look/*.cpp
   ${CMAKE_SOURCE_DIR}/src/render/*.cpp
-  ${CMAKE_SOURCE_DIR}/src/io/*.cpp)
+  ${CMAKE_SOURCE_DIR}/src/io/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/serve/*.cpp)
+
+# The preview page (src/serve/web) compiled into the binary.
+set(LIMNER_WEB_FILES
+  "/=text/html=${CMAKE_SOURCE_DIR}/src/serve/web/index.html"
+  "/app.js=application/javascript=${CMAKE_SOURCE_DIR}/src/serve/web/app.js"
+  "/style.css=text/css=${CMAKE_SOURCE_DIR}/src/serve/web/style.css")
+set(LIMNER_WEB_DEPENDS "")
+foreach(entry ${LIMNER_WEB_FILES})
+  string(REPLACE "=" ";" parts "${entry}")
+  list(GET parts 2 file)
+  list(APPEND LIMNER_WEB_DEPENDS "${file}")
+endforeach()
+set(LIMNER_WEB_ASSETS_CPP ${CMAKE_BINARY_DIR}/generated/web_assets.cpp)
+list(JOIN LIMNER_WEB_FILES "|" LIMNER_WEB_FILES_JOINED)
+add_custom_command(OUTPUT ${LIMNER_WEB_ASSETS_CPP}
+  COMMAND ${CMAKE_COMMAND} "-DINPUTS=${LIMNER_WEB_FILES_JOINED}" -DOUTPUT=${LIMNER_WEB_ASSETS_CPP}
+          -P ${CMAKE_SOURCE_DIR}/cmake/embed_files.cmake
+  DEPENDS ${LIMNER_WEB_DEPENDS} ${CMAKE_SOURCE_DIR}/cmake/embed_files.cmake
+  COMMENT "Embedding the preview page" VERBATIM)
+list(APPEND LIMNER_SOURCES ${LIMNER_WEB_ASSETS_CPP})
 add_library(limner_lib STATIC ${LIMNER_SOURCES})
 target_include_directories(limner_lib PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_definitions(limner_lib PUBLIC LIMNER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_compile_options(limner_lib PRIVATE -Wall -Wextra)
 target_link_libraries(limner_lib PUBLIC
   embree OpenSubdiv::osdCPU TinyGLTF::TinyGLTF assimp::assimp OpenImageIO::OpenImageIO
-  TBB::tbb Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)
+  TBB::tbb Eigen3::Eigen nlohmann_json::nlohmann_json PkgConfig::HTTPLIB Threads::Threads)
 
 file(GLOB LIMNER_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cpp)
 add_executable(limner ${LIMNER_APP_SOURCES})
@@ -78,6 +101,15 @@ target_compile_definitions(limner_tests PRIVATE
 add_dependencies(limner_tests limner)
 include(GoogleTest)
 gtest_discover_tests(limner_tests DISCOVERY_TIMEOUT 60)
+
+# The preview page end to end in headless Chromium (tests/e2e, playwright-core
+# from npm, installed by scripts/install-deps.sh).
+find_program(NODE_EXECUTABLE node)
+if(NODE_EXECUTABLE)
+  add_test(NAME ServeEndToEnd.ChromiumTunesSavesAndRenders
+    COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/e2e/serve_e2e.mjs $<TARGET_FILE:limner>)
+  set_tests_properties(ServeEndToEnd.ChromiumTunesSavesAndRenders PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+endif()
 
 # One benchmark program per bench/*.cpp file (limner_bench_<name>); `make bench` runs them all.
 file(GLOB LIMNER_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)

@@ -18,11 +18,13 @@ int main(int argc, char** argv) {
       "  limner render shot.json --frames 1-48 -o frames/shot.####.png\n"
       "  limner submit slurm shot.json --frames 1-240 --chunk 10 -o frames/shot.####.exr\n"
       "  limner paints -o chart.png             list the built-in paints, draw their swatch chart\n"
+      "  limner serve scene.json                tune the scene live in the browser, save it\n"
       "Run 'limner COMMAND --help' for a command's options. Scene format: docs/scene-format.md");
   auto render_run = limner::app::add_render_command(app);
   auto info_run = limner::app::add_info_command(app);
   auto submit_run = limner::app::add_submit_command(app);
   auto paints_run = limner::app::add_paints_command(app);
+  auto serve_run = limner::app::add_serve_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -41,6 +43,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("info")) return info_run();
     if (app.got_subcommand("submit")) return submit_run();
     if (app.got_subcommand("paints")) return paints_run();
+    if (app.got_subcommand("serve")) return serve_run();
   } catch (const std::exception& error) {
     return limner::app::report_failure(error);
   }

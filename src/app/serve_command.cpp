@@ -1,0 +1,114 @@
+// `limner serve`: a live preview of a scene in the browser, to tune every
+// parameter and save the result as a scene file that `limner render` renders
+// to the same pixels (src/serve, docs/serve.md).
+#include "app/commands.h"
+
+#include "serve/preview_server.h"
+#include "serve/preview_session.h"
+
+#include <pthread.h>
+#include <signal.h>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+namespace limner::app {
+
+namespace {
+
+struct ServeArguments {
+  std::string scene;
+  std::string host = "127.0.0.1";
+  int port = 8080;
+  int preview_size = 640;
+  int threads = 0;
+  bool quiet = false;
+};
+
+int run_serve(const ServeArguments& arguments) {
+  if (arguments.preview_size < 16 || arguments.preview_size > 8192)
+    throw_input_error(SourceLocation{"--preview-size"}, "--preview-size must be between 16 and 8192 pixels");
+  if (arguments.threads < 0) throw_input_error(SourceLocation{"--threads"}, "--threads must be 0 (all cores) or more");
+
+  // SIGINT/SIGTERM are taken by one thread that stops the server; blocked
+  // before any other thread starts so that every thread inherits the mask.
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGINT);
+  sigaddset(&signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+
+  PreviewSource source = arguments.scene.empty() ? preview_source_for_demo(std::filesystem::current_path())
+                                                 : preview_source_for_file(arguments.scene);
+  const std::string label = source.label;
+  PreviewSessionOptions session_options;
+  session_options.max_preview_size = arguments.preview_size;
+  session_options.threads = arguments.threads;
+  if (!arguments.quiet) std::cerr << "limner: loading and preparing " << label << " ...\n";
+  PreviewSession session(std::move(source), session_options);
+
+  std::mutex log_mutex;
+  PreviewServerOptions server_options;
+  server_options.host = arguments.host;
+  server_options.port = arguments.port;
+  if (!arguments.quiet)
+    server_options.log = [&log_mutex](const std::string& line) {
+      const std::lock_guard<std::mutex> lock(log_mutex);
+      std::cerr << line << "\n";
+    };
+  PreviewServer server(session, server_options);
+  server.bind();
+  std::cout << "limner: serving " << label << " at " << server.url() << std::endl;
+  if (!arguments.quiet)
+    std::cerr << "limner: Save writes into " << session.folder().string() << "; press Ctrl+C to stop\n";
+
+  std::thread stopper([&server, signals] {
+    int received = 0;
+    sigwait(&signals, &received);
+    server.stop();
+  });
+  server.run();
+  // Stopped by a signal, or the listener failed: make sure the stopper ends too.
+  pthread_kill(stopper.native_handle(), SIGTERM);
+  stopper.join();
+  if (!arguments.quiet) std::cerr << "limner: stopped\n";
+  return 0;
+}
+
+}  // namespace
+
+std::function<int()> add_serve_command(CLI::App& app) {
+  auto arguments = std::make_shared<ServeArguments>();
+  CLI::App* command = app.add_subcommand(
+      "serve", "Tune a scene live in the browser: every parameter, the camera, AOVs and layers; save it as JSON.");
+  command->add_option("scene", arguments->scene,
+                      "Scene file (.json, .gltf/.glb, or a mesh file). Omitted: the built-in demo scene.\n"
+                      "Save writes into this file's folder (for the demo: the current folder), and the\n"
+                      "server reads no file outside it.");
+  command->add_option("--port", arguments->port, "TCP port (default 8080; 0 picks a free one).")->type_name("N");
+  command->add_option("--host", arguments->host,
+                      "Address to listen on (default 127.0.0.1, this machine only). 0.0.0.0 makes the page\n"
+                      "reachable from other machines: anyone who can reach it can edit and save the scene.")
+      ->type_name("ADDRESS");
+  command->add_option("--preview-size", arguments->preview_size,
+                      "Longest side of the full preview in pixels (default 640); the scene's own size if smaller.\n"
+                      "Lower levels are 1/8, 1/4 and 1/2 of it.")
+      ->type_name("PIXELS");
+  command->add_option("--threads", arguments->threads, "Render threads; 0 = all cores (default).")->type_name("N");
+  command->add_flag("-q,--quiet", arguments->quiet, "Print only the URL line.");
+  command->footer(
+      "Examples:\n"
+      "  limner serve                         tune the built-in demo at http://127.0.0.1:8080/\n"
+      "  limner serve examples/painterly/still-life.json --port 9000\n"
+      "  limner serve shot.json --preview-size 960\n"
+      "The page previews each change at once (a small image first, then finer ones up to the\n"
+      "full preview at the scene's samples). Save, then render the saved file as usual:\n"
+      "  limner render tuned.json -o tuned.png   (the same pixels as the preview at that size)\n"
+      "See docs/serve.md.");
+  return [arguments] { return run_serve(*arguments); };
+}
+
+}  // namespace limner::app

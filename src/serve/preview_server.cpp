@@ -1,0 +1,240 @@
+#include "serve/preview_server.h"
+
+#include "core/error.h"
+#include "serve/web_assets.h"
+
+#include <httplib.h>
+
+#include <algorithm>
+#include <charconv>
+
+namespace limner {
+
+namespace {
+
+using OrderedJson = nlohmann::ordered_json;
+
+void send_json(httplib::Response& response, int status, const OrderedJson& body) {
+  response.status = status;
+  response.set_content(body.dump(), "application/json");
+  response.set_header("Cache-Control", "no-store");
+}
+
+void send_error(httplib::Response& response, int status, const std::string& message, const std::string& location = "") {
+  OrderedJson body;
+  body["error"] = message;
+  body["location"] = location.empty() ? OrderedJson(nullptr) : OrderedJson(location);
+  send_json(response, status, body);
+}
+
+std::string location_text(const SourceLocation& where) {
+  std::string text = where.str();
+  if (!where.path.empty()) text += (text.empty() ? "" : " ") + std::string("(") + where.path + ")";
+  return text;
+}
+
+// The request body as a JSON object, or a 400 (returns false).
+bool parse_body(const httplib::Request& request, httplib::Response& response, OrderedJson& body) {
+  try {
+    body = OrderedJson::parse(request.body);
+  } catch (const nlohmann::json::parse_error& error) {
+    send_error(response, 400, std::string("the request body is not valid JSON: ") + error.what());
+    return false;
+  }
+  if (!body.is_object()) {
+    send_error(response, 400, "the request body must be a JSON object");
+    return false;
+  }
+  return true;
+}
+
+bool unknown_keys(const OrderedJson& body, std::initializer_list<const char*> known, httplib::Response& response) {
+  for (const auto& item : body.items()) {
+    if (std::find_if(known.begin(), known.end(), [&](const char* key) { return item.key() == key; }) == known.end()) {
+      send_error(response, 400, "unknown key \"" + item.key() + "\" in the request body");
+      return true;
+    }
+  }
+  return false;
+}
+
+// A non-negative integer query parameter; false (and a 400) when malformed.
+bool query_number(const httplib::Request& request, httplib::Response& response, const char* name, uint64_t& value) {
+  if (!request.has_param(name)) {
+    send_error(response, 400, std::string("missing query parameter ") + name);
+    return false;
+  }
+  const std::string text = request.get_param_value(name);
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || error != std::errc() || end != text.data() + text.size()) {
+    send_error(response, 400, std::string(name) + " must be a non-negative integer, got \"" + text + "\"");
+    return false;
+  }
+  return true;
+}
+
+bool is_loopback(const std::string& host) { return host == "127.0.0.1" || host == "localhost" || host == "::1"; }
+
+}  // namespace
+
+PreviewServer::PreviewServer(PreviewSession& session, PreviewServerOptions options)
+    : session_(session), options_(std::move(options)), server_(std::make_unique<httplib::Server>()) {
+  server_->set_payload_max_length(options_.max_body_bytes);
+  server_->set_read_timeout(10, 0);
+  server_->set_write_timeout(10, 0);
+  add_routes();
+}
+
+PreviewServer::~PreviewServer() { stop(); }
+
+bool PreviewServer::host_allowed(const std::string& host_header) const {
+  // Bound to loopback, only loopback names may be asked for: a page on another
+  // site cannot reach the server through a DNS name that it re-points here.
+  if (!is_loopback(options_.host)) return true;
+  const std::string port = ":" + std::to_string(port_);
+  for (const char* name : {"127.0.0.1", "localhost", "[::1]"})
+    if (host_header == name || host_header == std::string(name) + port) return true;
+  return false;
+}
+
+void PreviewServer::add_routes() {
+  httplib::Server& server = *server_;
+  auto log = [this](const std::string& line) {
+    if (options_.log) options_.log(line);
+  };
+
+  server.set_pre_routing_handler([this](const httplib::Request& request, httplib::Response& response) {
+    if (!host_allowed(request.get_header_value("Host"))) {
+      send_error(response, 403, "this server answers only requests addressed to " + options_.host);
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    if (request.method == "POST" && request.get_header_value("Content-Type").rfind("application/json", 0) != 0) {
+      send_error(response, 415, "POST bodies must be sent as Content-Type: application/json");
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    return httplib::Server::HandlerResponse::Unhandled;
+  });
+
+  for (const WebAsset& asset : web_assets()) {
+    const std::string type = std::string(asset.content_type) + "; charset=utf-8";
+    server.Get(std::string(asset.path), [asset, type](const httplib::Request&, httplib::Response& response) {
+      response.set_content(asset.body.data(), asset.body.size(), type.c_str());
+      response.set_header("Cache-Control", "no-cache");
+    });
+  }
+
+  server.Get("/api/scene", [this](const httplib::Request&, httplib::Response& response) {
+    send_json(response, 200, session_.describe());
+  });
+
+  server.Post("/api/scene", [this, log](const httplib::Request& request, httplib::Response& response) {
+    OrderedJson body;
+    if (!parse_body(request, response, body) || unknown_keys(body, {"document"}, response)) return;
+    if (!body.contains("document")) return send_error(response, 400, "the request body needs \"document\": the scene");
+    try {
+      const OrderedJson description = session_.update(body["document"]);
+      log("limner: edit accepted, generation " + std::to_string(description["generation"].get<uint64_t>()));
+      send_json(response, 200, description);
+    } catch (const Error& error) {
+      if (error.kind() != ErrorKind::BadInput) throw;
+      log("limner: edit refused: " + error.formatted());
+      send_error(response, 400, error.message(), location_text(error.where()));
+    }
+  });
+
+  server.Get("/api/preview", [this](const httplib::Request& request, httplib::Response& response) {
+    uint64_t generation = 0, level = 0;
+    if (!query_number(request, response, "generation", generation) || !query_number(request, response, "level", level))
+      return;
+    const std::string view = request.has_param("view") ? request.get_param_value("view") : "color";
+    try {
+      const PreviewImage image = session_.render(generation, int(std::min<uint64_t>(level, 1u << 20)), view);
+      response.set_content(image.png, "image/png");
+      response.set_header("Cache-Control", "no-store");
+      response.set_header("X-Limner-Generation", std::to_string(image.generation));
+      response.set_header("X-Limner-Level", std::to_string(image.level));
+      response.set_header("X-Limner-Milliseconds", std::to_string(image.milliseconds));
+    } catch (const StalePreview& stale) {
+      send_error(response, 409, stale.what());
+    } catch (const Error& error) {
+      if (error.kind() != ErrorKind::BadInput) throw;
+      send_error(response, 400, error.message(), location_text(error.where()));
+    }
+  });
+
+  server.Post("/api/save", [this, log](const httplib::Request& request, httplib::Response& response) {
+    OrderedJson body;
+    if (!parse_body(request, response, body) || unknown_keys(body, {"path", "overwrite"}, response)) return;
+    if (!body.contains("path") || !body["path"].is_string())
+      return send_error(response, 400, "the request body needs \"path\": a file name ending in .json");
+    if (body.contains("overwrite") && !body["overwrite"].is_boolean())
+      return send_error(response, 400, "\"overwrite\" must be true or false");
+    const bool overwrite = body.value("overwrite", false);
+    try {
+      const SaveResult saved = session_.save(body["path"].get<std::string>(), overwrite);
+      log("limner: saved " + saved.path + (saved.backup.empty() ? "" : " (backup " + saved.backup + ")"));
+      send_json(response, 200,
+                {{"path", saved.path},
+                 {"backup", saved.backup.empty() ? OrderedJson(nullptr) : OrderedJson(saved.backup)},
+                 {"bytes", saved.bytes}});
+    } catch (const SaveRefused& refused) {
+      send_error(response, refused.reason == SaveRefused::Reason::Exists ? 409 : 403, refused.what());
+    }
+  });
+
+  server.set_exception_handler([log](const httplib::Request& request, httplib::Response& response,
+                                     std::exception_ptr exception) {
+    std::string message = "internal error";
+    try {
+      if (exception) std::rethrow_exception(exception);
+    } catch (const Error& error) {
+      message = error.formatted();
+    } catch (const std::exception& error) {
+      message = error.what();
+    } catch (...) {
+    }
+    log("limner: " + request.method + " " + request.path + " failed: " + message);
+    send_error(response, 500, message);
+  });
+
+  server.set_error_handler(httplib::Server::HandlerWithResponse([](const httplib::Request& request,
+                                                                  httplib::Response& response) {
+    if (!response.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
+    std::string message = "the request failed (HTTP status " + std::to_string(response.status) + ")";
+    if (response.status == 400) message = "malformed request";
+    if (response.status == 404) message = "no such page: " + request.path;
+    if (response.status == 405) message = request.method + " is not allowed on " + request.path;
+    if (response.status == 413) message = "the request body is too large";
+    send_error(response, response.status, message);
+    return httplib::Server::HandlerResponse::Handled;
+  }));
+}
+
+int PreviewServer::bind() {
+  SourceLocation where;
+  where.file = "--host " + options_.host + " --port " + std::to_string(options_.port);
+  if (options_.port < 0 || options_.port > 65535) throw_input_error(where, "the port must be between 0 and 65535");
+  if (options_.port == 0) {
+    port_ = server_->bind_to_any_port(options_.host);
+    if (port_ <= 0) throw_input_error(where, "cannot listen on " + options_.host + " (any port)");
+  } else {
+    if (!server_->bind_to_port(options_.host, options_.port))
+      throw_input_error(where, "cannot listen on " + options_.host + ":" + std::to_string(options_.port) +
+                                   " (in use, or not an address of this machine); try another --port");
+    port_ = options_.port;
+  }
+  return port_;
+}
+
+void PreviewServer::run() { server_->listen_after_bind(); }
+
+void PreviewServer::stop() {
+  if (server_) server_->stop();
+}
+
+std::string PreviewServer::url() const {
+  const std::string host = options_.host.find(':') != std::string::npos ? "[" + options_.host + "]" : options_.host;
+  return "http://" + (host == "0.0.0.0" ? std::string("127.0.0.1") : host) + ":" + std::to_string(port_) + "/";
+}
+
+}  // namespace limner

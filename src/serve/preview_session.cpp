@@ -1,0 +1,362 @@
+#include "serve/preview_session.h"
+
+#include "core/color.h"
+#include "io/atomic_file.h"
+#include "look/watercolor_parameters.h"
+#include "io/image_writer.h"
+#include "pigment/builtin_paints.h"
+#include "pigment/kubelka_munk.h"
+#include "pigment/paint_library.h"
+#include "render/render_scene.h"
+#include "render/renderer.h"
+#include "scene/animation.h"
+#include "scene/scene_loader.h"
+#include "serve/aov_display.h"
+#include "serve/parameter_schema.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace limner {
+
+namespace fs = std::filesystem;
+using OrderedJson = nlohmann::ordered_json;
+
+namespace {
+
+constexpr size_t kCachedImages = 48;
+
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream contents;
+  contents << in.rdbuf();
+  return contents.str();
+}
+
+fs::path canonical_folder(const fs::path& folder) {
+  std::error_code error;
+  fs::path result = fs::weakly_canonical(fs::absolute(folder), error);
+  return error ? fs::absolute(folder).lexically_normal() : result;
+}
+
+// A document the page shows with the keys in their file order: the text is
+// parsed once more into an order-keeping JSON value.
+std::string pretty(const OrderedJson& document) { return document.dump(2) + "\n"; }
+
+// A float as the shortest decimal that reads back to it (2.3f as 2.3, not 2.299999952316284).
+double shortest(float value) {
+  char text[32];
+  const auto written = std::to_chars(text, text + sizeof text, value);
+  return std::strtod(std::string(text, written.ptr).c_str(), nullptr);
+}
+
+OrderedJson vector_json(const Vec3f& v) { return OrderedJson::array({shortest(v.x()), shortest(v.y()), shortest(v.z())}); }
+
+// Errors about a request name the part of it that is wrong.
+SourceLocation request_part(const std::string& part) {
+  SourceLocation where;
+  where.file = part;
+  return where;
+}
+
+// A watercolor style without `layers` paints two built-in layers that the
+// page could not edit; written out, they render the same.
+OrderedJson with_explicit_watercolor_layers(OrderedJson document) {
+  if (!document.is_object() || !document.contains("styles") || !document["styles"].is_object()) return document;
+  for (auto& [name, style] : document["styles"].items())
+    if (style.is_object() && style.value("look", "") == "watercolor" && !style.contains("layers"))
+      style["layers"] = OrderedJson::parse(default_watercolor_layers_json().dump());
+  return document;
+}
+
+bool inside_folder(const fs::path& path, const fs::path& folder) {
+  const fs::path relative = path.lexically_relative(folder);
+  return !relative.empty() && *relative.begin() != ".." && relative != ".";
+}
+
+}  // namespace
+
+PreviewSource preview_source_for_file(const fs::path& file) {
+  PreviewSource source;
+  const std::shared_ptr<JsonDocument> document = read_scene_document(file);
+  const bool json = file.extension() == ".json";
+  // A JSON scene keeps its own text (and key order); a glTF or mesh file is
+  // saved as the limner scene that imports it.
+  source.document_text = pretty(with_explicit_watercolor_layers(
+      json ? OrderedJson::parse(read_text(file)) : OrderedJson::parse(document->root().dump())));
+  source.label = file.filename().string();
+  source.folder = canonical_folder(fs::absolute(file).parent_path());
+  source.save_name = json ? file.filename().string() : file.stem().string() + ".json";
+  return source;
+}
+
+PreviewSource preview_source_for_demo(const fs::path& folder) {
+  PreviewSource source;
+  source.document_text = pretty(with_explicit_watercolor_layers(OrderedJson::parse(demo_scene_json())));
+  source.label = "builtin:demo";
+  source.folder = canonical_folder(folder);
+  source.save_name = "demo.json";
+  return source;
+}
+
+struct PreviewSession::Snapshot {
+  uint64_t generation = 0;
+  std::string text;
+  std::shared_ptr<JsonDocument> base;  // as parsed, before loading changed a copy of it
+  std::unique_ptr<SceneDesc> scene;
+  std::unique_ptr<RenderScene> render_scene;
+  uint32_t sample_frame = 0;
+  std::vector<PreviewLevel> levels;
+  OrderedJson views = OrderedJson::array();
+  std::map<std::string, AovChannel> aovs;
+  size_t layer_views = 0;
+  nlohmann::json schema;
+};
+
+PreviewSession::PreviewSession(PreviewSource source, PreviewSessionOptions options)
+    : label_(std::move(source.label)),
+      folder_(canonical_folder(source.folder)),
+      save_name_(std::move(source.save_name)),
+      options_(options) {
+  static std::atomic<int> sessions{0};
+  scratch_ = fs::temp_directory_path() /
+             ("limner-serve-" + std::to_string(::getpid()) + "-" + std::to_string(sessions.fetch_add(1)));
+  fs::create_directories(scratch_);
+  snapshot_ = make_snapshot(source.document_text, 1);
+  generation_ = 1;
+}
+
+PreviewSession::~PreviewSession() {
+  std::error_code error;
+  fs::remove_all(scratch_, error);
+}
+
+std::shared_ptr<PreviewSession::Snapshot> PreviewSession::make_snapshot(const std::string& text,
+                                                                        uint64_t generation) const {
+  auto snapshot = std::make_shared<Snapshot>();
+  snapshot->generation = generation;
+  snapshot->text = text;
+  snapshot->base = JsonDocument::parse_text(text, label_, folder_);
+  snapshot->base->confine_files_to(folder_);
+  // Exactly what `limner render` does for a still: the animation's first frame.
+  const Animation animation = read_scene_animation(*snapshot->base);
+  snapshot->scene = std::make_unique<SceneDesc>(
+      load_scene_document(std::make_shared<JsonDocument>(*snapshot->base), {}, double(animation.first_frame)));
+  snapshot->render_scene = std::make_unique<RenderScene>(*snapshot->scene);
+  snapshot->sample_frame = animation.sample_frame(animation.first_frame);
+  const RenderSettings& settings = snapshot->scene->render;
+  snapshot->levels = preview_levels(settings.width, settings.height, settings.spp, options_.max_preview_size);
+
+  snapshot->views.push_back({{"id", "color"}, {"label", "Colour (the render)"}});
+  std::vector<std::vector<std::string>> layer_names;
+  for (const Look* look : snapshot->render_scene->looks()) layer_names.push_back(look->layer_names());
+  size_t layer_count = 0;
+  for (const auto& names : layer_names) layer_count = std::max(layer_count, names.size());
+  for (size_t k = 0; k < layer_count; ++k) {
+    std::string label = "layer " + std::to_string(k) + " alone";
+    std::string what;
+    for (size_t l = 0; l < layer_names.size(); ++l)
+      if (k < layer_names[l].size())
+        what += (what.empty() ? "" : " | ") + snapshot->render_scene->looks()[l]->name() + ": " + layer_names[l][k];
+    snapshot->views.push_back({{"id", "layer:" + std::to_string(k)}, {"label", label + " — " + what}});
+  }
+  snapshot->layer_views = layer_count;
+  std::vector<AovChannel> channels = builtin_aov_channels();
+  for (const Look* look : snapshot->render_scene->looks())
+    for (const AovChannel& channel : look->aov_channels()) channels.push_back(channel);
+  for (const AovChannel& channel : channels) {
+    if (snapshot->aovs.count(channel.name)) continue;
+    snapshot->aovs.emplace(channel.name, channel);
+    snapshot->views.push_back({{"id", "aov:" + channel.name}, {"label", "AOV " + channel.name}});
+  }
+  snapshot->schema = build_parameter_schema(snapshot->base);
+  return snapshot;
+}
+
+std::shared_ptr<const PreviewSession::Snapshot> PreviewSession::current() const {
+  const std::lock_guard<std::mutex> lock(state_mutex_);
+  return snapshot_;
+}
+
+OrderedJson PreviewSession::update(const OrderedJson& document) {
+  if (!document.is_object())
+    throw_input_error(request_part("request"), "\"document\" must be a JSON object (a limner scene)");
+  // Loaded outside the lock: a slow load (new geometry) must not block previews of the current scene.
+  std::shared_ptr<Snapshot> next = make_snapshot(pretty(with_explicit_watercolor_layers(document)), 0);
+  {
+    const std::lock_guard<std::mutex> lock(state_mutex_);
+    next->generation = generation_.load() + 1;
+    snapshot_ = next;
+    cache_.clear();
+    generation_ = next->generation;  // from here on older renders see that they are stale
+  }
+  return describe();
+}
+
+OrderedJson PreviewSession::describe() const {
+  const std::shared_ptr<const Snapshot> snapshot = current();
+  const SceneDesc& scene = *snapshot->scene;
+  OrderedJson result;
+  result["generation"] = snapshot->generation;
+  result["document"] = OrderedJson::parse(snapshot->text);
+  result["source"] = label_;
+  result["save_path"] = save_name_;
+
+  const CameraDesc& camera = scene.camera;
+  Vec3f position = camera.position, look_at = camera.look_at, up = camera.up;
+  if (camera.camera_to_world) {
+    const Mat4f& world = *camera.camera_to_world;
+    position = world.block<3, 1>(0, 3);
+    up = world.block<3, 1>(0, 1).normalized();
+    const float distance = std::max(1e-3f, 2.0f * snapshot->render_scene->scene_scale());
+    look_at = position - world.block<3, 1>(0, 2).normalized() * distance;
+  }
+  result["camera"] = {{"type", camera.type == CameraType::Orthographic ? "orthographic" : "perspective"},
+                      {"position", vector_json(position)},
+                      {"look_at", vector_json(look_at)},
+                      {"up", vector_json(up)},
+                      {"fov", shortest(camera.fov_degrees)},
+                      {"ortho_height", shortest(camera.ortho_height)}};
+  OrderedJson levels = OrderedJson::array();
+  for (const PreviewLevel& level : snapshot->levels)
+    levels.push_back({{"width", level.width}, {"height", level.height}, {"spp", level.spp}});
+  result["levels"] = levels;
+  result["views"] = snapshot->views;
+  result["schema"] = OrderedJson::parse(snapshot->schema.dump());
+
+  PaintLibrary library;
+  if (scene.paints) library.add_scene_paints(*scene.paints);
+  OrderedJson paints = OrderedJson::array();
+  for (const std::string& name : library.names()) {
+    const Paint* paint = library.find(name);
+    if (!paint) continue;
+    const KmLayer layer = km_layer(paint->K, paint->S, 1.0f);
+    paints.push_back({{"name", name},
+                      {"over_white", format_hex_color(km_over_paper(layer, Rgb::Ones()))},
+                      {"over_black", format_hex_color(km_over_paper(layer, Rgb::Zero()))},
+                      {"builtin", find_builtin_paint(name) != nullptr}});
+  }
+  result["paints"] = paints;
+  return result;
+}
+
+PreviewImage PreviewSession::render(uint64_t generation, int level, const std::string& view) {
+  const std::shared_ptr<const Snapshot> snapshot = current();
+  if (snapshot->generation != generation) throw StalePreview();
+  if (level < 0 || size_t(level) >= snapshot->levels.size())
+    throw_input_error(request_part("level"), "level must be between 0 and " +
+                                                   std::to_string(snapshot->levels.size() - 1) + ", got " +
+                                                   std::to_string(level));
+  RenderOptions options;
+  const AovChannel* aov = nullptr;
+  if (view.rfind("layer:", 0) == 0) {
+    const std::string index = view.substr(6);
+    if (index.empty() || index.size() > 3 || !std::all_of(index.begin(), index.end(), [](char c) { return c >= '0' && c <= '9'; }) ||
+        size_t(std::stoi(index)) >= snapshot->layer_views)
+      throw_input_error(request_part("view"), "no paint layer '" + index + "' (the scene's looks have " +
+                                                    std::to_string(snapshot->layer_views) + " layers)");
+    options.solo_layer = std::stoi(index);
+  } else if (view.rfind("aov:", 0) == 0) {
+    const auto found = snapshot->aovs.find(view.substr(4));
+    if (found == snapshot->aovs.end()) throw_input_error(request_part("view"), "no AOV '" + view.substr(4) + "'");
+    aov = &found->second;
+    options.aovs = {aov->name};
+  } else if (view != "color") {
+    throw_input_error(request_part("view"), "view must be \"color\", \"layer:K\" or \"aov:NAME\", got \"" + view + "\"");
+  }
+
+  {
+    const std::lock_guard<std::mutex> lock(state_mutex_);
+    for (const CachedImage& cached : cache_)
+      if (cached.generation == generation && cached.level == level && cached.view == view)
+        return PreviewImage{cached.png, generation, level, 0.0};
+  }
+
+  const std::lock_guard<std::mutex> render_lock(render_mutex_);
+  if (generation_.load() != generation) throw StalePreview();
+  const auto start = std::chrono::steady_clock::now();
+  const PreviewLevel& size = snapshot->levels[size_t(level)];
+  options.threads = options_.threads;
+  options.frame = snapshot->sample_frame;
+  options.width = size.width;
+  options.height = size.height;
+  options.spp = size.spp;
+  options.cancelled = [this, generation] { return generation_.load() != generation; };
+  ImageBuffer image;
+  try {
+    image = render_image(*snapshot->render_scene, options);
+  } catch (const RenderCancelled&) {
+    throw StalePreview();
+  }
+  if (aov) image = aov_display_image(image, *aov);
+
+  // The same writer (and so the same 8-bit pixels) as `limner render -o NAME.png`.
+  static std::atomic<uint64_t> counter{0};
+  const fs::path file = scratch_ / ("preview-" + std::to_string(counter.fetch_add(1)) + ".png");
+  WriteOptions write_options;
+  write_options.background = snapshot->scene->render.background;
+  write_image(file, image, write_options);
+  PreviewImage result{read_text(file), generation, level, 0.0};
+  std::error_code error;
+  fs::remove(file, error);
+  result.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+
+  const std::lock_guard<std::mutex> lock(state_mutex_);
+  if (generation_.load() == generation) {
+    cache_.push_front(CachedImage{generation, level, view, result.png});
+    if (cache_.size() > kCachedImages) cache_.pop_back();
+  }
+  return result;
+}
+
+SaveResult PreviewSession::save(const std::string& path, bool overwrite) {
+  using Reason = SaveRefused::Reason;
+  if (path.empty() || path.find('\0') != std::string::npos)
+    throw SaveRefused(Reason::Forbidden, "give a file name ending in .json");
+  const fs::path requested(path);
+  if (requested.extension() != ".json")
+    throw SaveRefused(Reason::Forbidden, "a scene is saved as a .json file, got '" + path + "'");
+  std::error_code error;
+  fs::path target = fs::weakly_canonical(folder_ / requested, error);
+  if (error) throw SaveRefused(Reason::Forbidden, "cannot resolve '" + path + "': " + error.message());
+  if (!inside_folder(target, folder_))
+    throw SaveRefused(Reason::Forbidden, "'" + path + "' is outside the scene's folder " + folder_.string());
+  if (fs::is_directory(target, error)) throw SaveRefused(Reason::Forbidden, "'" + path + "' is a folder");
+  if (!fs::is_directory(target.parent_path(), error))
+    throw SaveRefused(Reason::Forbidden, "the folder of '" + path + "' does not exist");
+
+  const std::shared_ptr<const Snapshot> snapshot = current();
+  SaveResult result;
+  result.path = target.lexically_relative(folder_).generic_string();
+  if (fs::exists(fs::symlink_status(target, error))) {
+    if (!overwrite) throw SaveRefused(Reason::Exists, "'" + result.path + "' exists; ask to overwrite it (a backup is kept)");
+    fs::path backup = target;
+    backup += ".bak";
+    for (int n = 1; fs::exists(fs::symlink_status(backup, error)); ++n) {
+      backup = target;
+      backup += ".bak." + std::to_string(n);
+    }
+    fs::copy_file(target, backup, error);
+    if (error) throw_render_error("cannot back up '" + result.path + "' before overwriting it: " + error.message());
+    result.backup = backup.lexically_relative(folder_).generic_string();
+  }
+  AtomicOutputPath output(target);
+  {
+    std::ofstream out(output.temporary(), std::ios::binary);
+    out << snapshot->text;
+    out.close();
+    if (!out) throw_render_error("cannot write '" + output.temporary().string() + "'");
+  }
+  output.commit();
+  result.bytes = snapshot->text.size();
+  return result;
+}
+
+}  // namespace limner

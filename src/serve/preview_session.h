@@ -1,0 +1,116 @@
+// The state behind `limner serve`: the scene being tuned, a generation per
+// accepted edit, progressive preview renders that a newer edit cancels, and
+// Save. An edit reloads the scene exactly as `limner render` loads a file, so
+// every check (unknown keys, ranges) applies; view-independent preparation is
+// reused through the process-wide caches (subdivided meshes, watercolor
+// surfaces and LIC textures, brushes), which are keyed by content, so only an
+// edit of a geometry parameter prepares again.
+#pragma once
+
+#include "core/json_document.h"
+#include "serve/preview_levels.h"
+
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <list>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+
+namespace limner {
+
+struct PreviewSessionOptions {
+  int max_preview_size = 640;  // long side of the full preview level, in pixels
+  int threads = 0;             // render threads; 0 = all cores
+};
+
+// Where the scene came from and where Save may write.
+struct PreviewSource {
+  std::string document_text;     // the scene JSON, keys in the order to keep
+  std::string label;             // "teapot.json" or "builtin:demo", for errors and the page
+  std::filesystem::path folder;  // every file read or written must be inside it
+  std::string save_name;         // the name Save offers, relative to folder
+};
+
+// The scene file (JSON, glTF or mesh file), or the built-in demo with the current folder as its folder.
+PreviewSource preview_source_for_file(const std::filesystem::path& file);
+PreviewSource preview_source_for_demo(const std::filesystem::path& folder);
+
+struct PreviewImage {
+  std::string png;
+  uint64_t generation = 0;
+  int level = 0;
+  double milliseconds = 0.0;  // render and encoding, 0 when it came from the cache
+};
+
+// A request for a generation that is no longer current, or whose render a newer edit cancelled.
+struct StalePreview : std::runtime_error {
+  StalePreview() : std::runtime_error("stale: a newer edit replaced this generation") {}
+};
+
+// Save refused: the path leaves the folder or is not a .json file (Forbidden), or exists (Exists).
+struct SaveRefused : std::runtime_error {
+  enum class Reason { Forbidden, Exists };
+  SaveRefused(Reason reason, const std::string& message) : std::runtime_error(message), reason(reason) {}
+  Reason reason;
+};
+
+struct SaveResult {
+  std::string path;    // relative to the folder
+  std::string backup;  // relative to the folder; empty when nothing was overwritten
+  uintmax_t bytes = 0;
+};
+
+class PreviewSession {
+ public:
+  // Loads the source's scene; throws a BadInput limner::Error if it is invalid.
+  PreviewSession(PreviewSource source, PreviewSessionOptions options = {});
+  ~PreviewSession();
+  PreviewSession(const PreviewSession&) = delete;
+  PreviewSession& operator=(const PreviewSession&) = delete;
+
+  // Replaces the scene by `document` (an object) if it loads; returns the new
+  // description. On error throws limner::Error and the current scene stays.
+  // A render still running for the old generation stops at its next tile.
+  nlohmann::ordered_json update(const nlohmann::ordered_json& document);
+
+  // What the page needs: generation, document, camera, levels, views, schema, paints (see docs/serve.md).
+  nlohmann::ordered_json describe() const;
+  uint64_t generation() const { return generation_.load(); }
+
+  // Level `level` of `generation`, as `view` ("color", "layer:K" or "aov:NAME").
+  // Throws StalePreview, or BadInput for a level or view that does not exist.
+  PreviewImage render(uint64_t generation, int level, const std::string& view);
+
+  // Writes the current document to `path` (relative to the folder, .json).
+  SaveResult save(const std::string& path, bool overwrite);
+
+  const std::filesystem::path& folder() const { return folder_; }
+
+ private:
+  struct Snapshot;
+  std::shared_ptr<Snapshot> make_snapshot(const std::string& text, uint64_t generation) const;
+  std::shared_ptr<const Snapshot> current() const;
+
+  std::string label_;
+  std::filesystem::path folder_;
+  std::string save_name_;
+  PreviewSessionOptions options_;
+  std::filesystem::path scratch_;  // private temporary folder for encoding PNGs
+
+  mutable std::mutex state_mutex_;  // guards snapshot_ and cache_
+  std::shared_ptr<const Snapshot> snapshot_;
+  std::atomic<uint64_t> generation_{0};
+  std::mutex render_mutex_;  // one render at a time: it already uses every core
+  struct CachedImage {
+    uint64_t generation;
+    int level;
+    std::string view;
+    std::string png;
+  };
+  std::list<CachedImage> cache_;  // most recent first, current generation only
+};
+
+}  // namespace limner

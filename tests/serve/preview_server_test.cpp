@@ -1,0 +1,516 @@
+// The preview server's HTTP API (docs/serve.md) and its safety rules: every
+// endpoint, bad bodies, oversized bodies, traversal, confinement of scene
+// files, foreign Host headers and garbage on the socket.
+#include "serve/preview_server.h"
+#include "serve/preview_session.h"
+
+#include "look/surface_preparation.h"
+#include "scene/scene_loader.h"
+#include "support/command_runner.h"
+
+#include <gtest/gtest.h>
+#include <httplib.h>
+#include <OpenImageIO/imageio.h>
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <future>
+#include <sstream>
+#include <thread>
+
+namespace limner {
+namespace {
+
+namespace fs = std::filesystem;
+using OrderedJson = nlohmann::ordered_json;
+
+fs::path make_scratch_folder(const std::string& name) {
+  const fs::path folder = fs::temp_directory_path() / ("limner-serve-test-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  return folder;
+}
+
+std::string read_file(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The demo, small and quick: 96×72 at 2 samples, the teapot subdivided once.
+OrderedJson small_demo() {
+  OrderedJson scene = OrderedJson::parse(demo_scene_json());
+  scene["render"]["width"] = 96;
+  scene["render"]["height"] = 72;
+  scene["render"]["spp"] = 2;
+  scene["objects"][0]["subdivision"] = 1;
+  return scene;
+}
+
+struct Pixels {
+  int width = 0, height = 0, channels = 0;
+  std::vector<unsigned char> values;
+  const unsigned char* at(int x, int y) const { return &values[(size_t(y) * width + x) * channels]; }
+};
+
+Pixels decode_png_file(const fs::path& file) {
+  Pixels pixels;
+  auto input = OIIO::ImageInput::open(file.string());
+  if (!input) return pixels;
+  const OIIO::ImageSpec& spec = input->spec();
+  pixels.width = spec.width;
+  pixels.height = spec.height;
+  pixels.channels = spec.nchannels;
+  pixels.values.resize(size_t(spec.width) * spec.height * spec.nchannels);
+  input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, pixels.values.data());
+  input->close();
+  return pixels;
+}
+
+Pixels decode_png(const std::string& bytes, const fs::path& folder) {
+  const fs::path file = folder / "decoded.png";
+  std::ofstream(file, std::ios::binary) << bytes;
+  Pixels pixels = decode_png_file(file);
+  fs::remove(file);
+  return pixels;
+}
+
+class PreviewServerTest : public ::testing::Test {
+ protected:
+  void SetUp() override { start(small_demo()); }
+
+  void start(const OrderedJson& scene, size_t max_body = size_t(4) << 20) {
+    folder_ = make_scratch_folder(::testing::UnitTest::GetInstance()->current_test_info()->name());
+    scene_file_ = folder_ / "scene.json";
+    std::ofstream(scene_file_) << scene.dump(2);
+    session_ = std::make_unique<PreviewSession>(preview_source_for_file(scene_file_));
+    PreviewServerOptions options;
+    options.port = 0;
+    options.max_body_bytes = max_body;
+    server_ = std::make_unique<PreviewServer>(*session_, options);
+    port_ = server_->bind();
+    thread_ = std::thread([this] { server_->run(); });
+    client_ = std::make_unique<httplib::Client>("127.0.0.1", port_);
+    client_->set_read_timeout(60, 0);
+  }
+
+  void TearDown() override {
+    server_->stop();
+    if (thread_.joinable()) thread_.join();
+    fs::remove_all(folder_);
+  }
+
+  OrderedJson get_json(const std::string& path, int expected_status = 200) {
+    const httplib::Result result = client_->Get(path.c_str());
+    EXPECT_TRUE(result) << path;
+    if (!result) return {};
+    EXPECT_EQ(result->status, expected_status) << path << ": " << result->body;
+    return OrderedJson::parse(result->body, nullptr, false);
+  }
+
+  httplib::Result post(const std::string& path, const std::string& body, const char* type = "application/json") {
+    return client_->Post(path.c_str(), body, type);
+  }
+
+  OrderedJson post_scene(const OrderedJson& document, int expected_status = 200) {
+    const httplib::Result result = post("/api/scene", OrderedJson{{"document", document}}.dump());
+    EXPECT_TRUE(result);
+    if (!result) return {};
+    EXPECT_EQ(result->status, expected_status) << result->body;
+    return OrderedJson::parse(result->body, nullptr, false);
+  }
+
+  httplib::Result preview(uint64_t generation, int level, const std::string& view = "color") {
+    const std::string path = "/api/preview?generation=" + std::to_string(generation) + "&level=" +
+                             std::to_string(level) + "&view=" + httplib::detail::encode_query_param(view);
+    return client_->Get(path.c_str());
+  }
+
+  OrderedJson document() { return get_json("/api/scene")["document"]; }
+
+  fs::path folder_, scene_file_;
+  std::unique_ptr<PreviewSession> session_;
+  std::unique_ptr<PreviewServer> server_;
+  std::thread thread_;
+  std::unique_ptr<httplib::Client> client_;
+  int port_ = 0;
+};
+
+TEST_F(PreviewServerTest, ServesTheEmbeddedPageAndNoFiles) {
+  const httplib::Result page = client_->Get("/");
+  ASSERT_TRUE(page);
+  EXPECT_EQ(page->status, 200);
+  EXPECT_NE(page->get_header_value("Content-Type").find("text/html"), std::string::npos);
+  for (const char* asset : {"/app.js", "/style.css"}) {
+    const httplib::Result result = client_->Get(asset);
+    ASSERT_TRUE(result) << asset;
+    EXPECT_EQ(result->status, 200) << asset;
+    EXPECT_FALSE(result->body.empty()) << asset;
+  }
+  // The scene file sits in the served folder, yet no path reaches it or anything else.
+  for (const char* path : {"/scene.json", "/../scene.json", "/%2e%2e/etc/passwd", "/api/../scene.json", "/etc/passwd"}) {
+    const httplib::Result result = client_->Get(path);
+    ASSERT_TRUE(result) << path;
+    EXPECT_GE(result->status, 400) << path;
+    EXPECT_EQ(result->body.find("\"render\""), std::string::npos) << path;
+  }
+}
+
+TEST_F(PreviewServerTest, SceneDescribesLevelsViewsSchemaAndPaints) {
+  const OrderedJson scene = get_json("/api/scene");
+  EXPECT_EQ(scene["generation"], 1);
+  EXPECT_EQ(scene["document"]["render"]["width"], 96);
+  EXPECT_EQ(scene["source"], "scene.json");
+  EXPECT_EQ(scene["save_path"], "scene.json");
+  // The demo's own camera, resolved.
+  EXPECT_EQ(scene["camera"]["position"], OrderedJson::parse("[2.3, 2.0, 4.0]"));
+  EXPECT_FLOAT_EQ(scene["camera"]["fov"].get<float>(), 30.0f);
+  // 96×72 at 2 spp: 1/4 and 1/2 are at least 16 pixels across, then the full size at the scene's samples.
+  const OrderedJson& levels = scene["levels"];
+  ASSERT_EQ(levels.size(), 3u);
+  EXPECT_EQ(levels[0], OrderedJson::parse(R"({"width":24,"height":18,"spp":1})"));
+  EXPECT_EQ(levels[2], OrderedJson::parse(R"({"width":96,"height":72,"spp":2})"));
+  std::vector<std::string> views;
+  for (const auto& view : scene["views"]) views.push_back(view["id"]);
+  for (const char* expected : {"color", "layer:0", "layer:1", "aov:N", "aov:Z", "aov:objectid", "aov:layer0.thickness"})
+    EXPECT_NE(std::find(views.begin(), views.end(), expected), views.end()) << expected;
+  EXPECT_EQ(std::find(views.begin(), views.end(), "layer:2"), views.end());
+  EXPECT_FALSE(scene["schema"].empty());
+  ASSERT_GE(scene["paints"].size(), 12u);
+  EXPECT_EQ(scene["paints"][0]["name"], "quinacridone_rose");
+  EXPECT_EQ(scene["paints"][0]["over_white"].get<std::string>().size(), 7u);
+}
+
+TEST_F(PreviewServerTest, AnEditMakesANewGenerationAndAnotherPicture) {
+  const httplib::Result before = preview(1, 0);
+  ASSERT_TRUE(before);
+  ASSERT_EQ(before->status, 200) << before->body;
+  EXPECT_EQ(before->get_header_value("Content-Type"), "image/png");
+  EXPECT_EQ(before->get_header_value("X-Limner-Generation"), "1");
+  const Pixels small = decode_png(before->body, folder_);
+  EXPECT_EQ(small.width, 24);
+  EXPECT_EQ(small.height, 18);
+
+  OrderedJson edited = document();
+  edited["styles"]["watercolor"]["layers"][0]["paint"] = "hansa_yellow";
+  const OrderedJson answer = post_scene(edited);
+  EXPECT_EQ(answer["generation"], 2);
+  EXPECT_EQ(answer["document"]["styles"]["watercolor"]["layers"][0]["paint"], "hansa_yellow");
+  const httplib::Result after = preview(2, 0);
+  ASSERT_TRUE(after);
+  ASSERT_EQ(after->status, 200);
+  EXPECT_NE(after->body, before->body);
+  // The old generation is stale now.
+  const httplib::Result stale = preview(1, 0);
+  ASSERT_TRUE(stale);
+  EXPECT_EQ(stale->status, 409);
+  // Every level of the new one, each of its level's size.
+  for (int level = 0; level < 3; ++level) {
+    const httplib::Result image = preview(2, level);
+    ASSERT_TRUE(image);
+    ASSERT_EQ(image->status, 200);
+    EXPECT_EQ(decode_png(image->body, folder_).width, answer["levels"][level]["width"].get<int>());
+  }
+}
+
+TEST_F(PreviewServerTest, AnInvalidSceneIsRefusedWithItsLocationAndChangesNothing) {
+  OrderedJson edited = document();
+  edited["styles"]["watercolor"]["layers"][0]["k_specular"] = 5;
+  const OrderedJson error = post_scene(edited, 400);
+  EXPECT_NE(error["error"].get<std::string>().find("k_specular"), std::string::npos) << error.dump();
+  EXPECT_NE(error["location"].get<std::string>().find("styles.watercolor.layers[0].k_specular"), std::string::npos)
+      << error.dump();
+  edited = document();
+  edited["styles"]["watercolor"]["layers"][0]["k_difuse"] = 0.5;  // a typo
+  const OrderedJson typo = post_scene(edited, 400);
+  EXPECT_NE(typo["error"].get<std::string>().find("k_diffuse"), std::string::npos) << typo.dump();
+  EXPECT_EQ(get_json("/api/scene")["generation"], 1);
+}
+
+TEST_F(PreviewServerTest, BadRequestBodiesGet400Or415) {
+  struct Case {
+    std::string body;
+    const char* type;
+    int status;
+  };
+  const Case cases[] = {
+      {"{\"document\": {", "application/json", 400},            // not JSON
+      {"[1, 2]", "application/json", 400},                       // not an object
+      {"{}", "application/json", 400},                           // no document
+      {"{\"document\": 3}", "application/json", 400},            // not a scene
+      {"{\"document\": {}, \"extra\": 1}", "application/json", 400},  // unknown key
+      {"{\"document\": {}}", "text/plain", 415},                 // what a foreign page can post without asking
+  };
+  for (const Case& c : cases) {
+    const httplib::Result result = post("/api/scene", c.body, c.type);
+    ASSERT_TRUE(result) << c.body;
+    EXPECT_EQ(result->status, c.status) << c.body << " → " << result->body;
+    const OrderedJson answer = OrderedJson::parse(result->body, nullptr, false);
+    EXPECT_TRUE(answer.is_object() && answer["error"].is_string()) << result->body;
+  }
+  for (const char* body : {"{\"path\": 3}", "{\"path\": \"a.json\", \"overwrite\": \"yes\"}", "nope"}) {
+    const httplib::Result result = post("/api/save", body);
+    ASSERT_TRUE(result);
+    EXPECT_EQ(result->status, 400) << body;
+  }
+  EXPECT_EQ(get_json("/api/scene")["generation"], 1);
+}
+
+TEST_F(PreviewServerTest, BadPreviewQueriesGet400) {
+  for (const char* path : {"/api/preview", "/api/preview?generation=1", "/api/preview?generation=x&level=0",
+                           "/api/preview?generation=1&level=-1", "/api/preview?generation=1&level=9",
+                           "/api/preview?generation=1&level=0&view=bogus", "/api/preview?generation=1&level=0&view=layer:7",
+                           "/api/preview?generation=1&level=0&view=aov:nothing",
+                           "/api/preview?generation=99999999999999999999999&level=0"}) {
+    const httplib::Result result = client_->Get(path);
+    ASSERT_TRUE(result) << path;
+    EXPECT_EQ(result->status, 400) << path << " → " << result->body;
+  }
+}
+
+TEST(PreviewServerLimits, OversizedBodiesAreRefused) {
+  // A fixture of its own: a 64 KiB limit.
+  const fs::path folder = make_scratch_folder("limits");
+  std::ofstream(folder / "scene.json") << small_demo().dump();
+  PreviewSession session(preview_source_for_file(folder / "scene.json"));
+  PreviewServerOptions options;
+  options.port = 0;
+  options.max_body_bytes = 64 << 10;
+  PreviewServer server(session, options);
+  const int port = server.bind();
+  std::thread thread([&] { server.run(); });
+  httplib::Client client("127.0.0.1", port);
+  const std::string huge = "{\"document\": {\"padding\": \"" + std::string(100 << 10, 'x') + "\"}}";
+  const httplib::Result result = client.Post("/api/scene", huge, "application/json");
+  if (result) EXPECT_EQ(result->status, 413);  // or the server closed the connection: refused either way
+  const httplib::Result alive = client.Get("/api/scene");
+  ASSERT_TRUE(alive);
+  EXPECT_EQ(alive->status, 200);
+  EXPECT_EQ(OrderedJson::parse(alive->body)["generation"], 1);
+  server.stop();
+  thread.join();
+  fs::remove_all(folder);
+}
+
+TEST_F(PreviewServerTest, SaveWritesNewFilesAndBacksUpBeforeOverwriting) {
+  OrderedJson edited = document();
+  edited["styles"]["watercolor"]["layers"][0]["k_diffuse"] = 0.7;
+  post_scene(edited);
+  httplib::Result saved = post("/api/save", R"({"path": "tuned.json"})");
+  ASSERT_TRUE(saved);
+  ASSERT_EQ(saved->status, 200) << saved->body;
+  EXPECT_EQ(OrderedJson::parse(saved->body)["backup"], nullptr);
+  const OrderedJson written = OrderedJson::parse(read_file(folder_ / "tuned.json"));
+  EXPECT_EQ(written["styles"]["watercolor"]["layers"][0]["k_diffuse"], 0.7);
+  // The file keeps the document's key order (render, camera, lights, objects, styles).
+  EXPECT_EQ(written.begin().key(), "render");
+
+  // Existing file: refused without overwrite; with it, the old one is kept as .bak, then .bak.1.
+  saved = post("/api/save", R"({"path": "scene.json"})");
+  ASSERT_TRUE(saved);
+  EXPECT_EQ(saved->status, 409);
+  const std::string original = read_file(scene_file_);
+  saved = post("/api/save", R"({"path": "scene.json", "overwrite": true})");
+  ASSERT_TRUE(saved);
+  ASSERT_EQ(saved->status, 200) << saved->body;
+  EXPECT_EQ(OrderedJson::parse(saved->body)["backup"], "scene.json.bak");
+  EXPECT_EQ(read_file(folder_ / "scene.json.bak"), original);
+  EXPECT_EQ(OrderedJson::parse(read_file(scene_file_)), written);
+  saved = post("/api/save", R"({"path": "scene.json", "overwrite": true})");
+  ASSERT_TRUE(saved);
+  EXPECT_EQ(OrderedJson::parse(saved->body)["backup"], "scene.json.bak.1");
+  EXPECT_EQ(read_file(folder_ / "scene.json.bak"), original);
+}
+
+TEST_F(PreviewServerTest, SaveRefusesPathsOutsideTheFolder) {
+  const fs::path outside = folder_.parent_path() / ("limner-outside-" + std::to_string(::getpid()));
+  fs::create_directories(outside);
+  fs::create_directory_symlink(outside, folder_ / "link");
+  fs::create_directories(folder_ / "sub");
+  const std::string absolute = (outside / "x.json").string();
+  for (const std::string& path : {std::string("../escape.json"), std::string("sub/../../escape.json"), absolute,
+                                  std::string("link/x.json"), std::string("notes.txt"), std::string(""),
+                                  std::string("sub"), std::string("missing/x.json")}) {
+    const httplib::Result result = post("/api/save", OrderedJson{{"path", path}, {"overwrite", true}}.dump());
+    ASSERT_TRUE(result) << path;
+    EXPECT_EQ(result->status, 403) << path << " → " << result->body;
+  }
+  EXPECT_TRUE(fs::is_empty(outside));
+  EXPECT_FALSE(fs::exists(folder_.parent_path() / "escape.json"));
+  // Inside a sub-folder is fine.
+  const httplib::Result inside = post("/api/save", R"({"path": "sub/../sub/ok.json"})");
+  ASSERT_TRUE(inside);
+  EXPECT_EQ(inside->status, 200) << inside->body;
+  EXPECT_TRUE(fs::exists(folder_ / "sub" / "ok.json"));
+  fs::remove_all(outside);
+}
+
+TEST_F(PreviewServerTest, SceneFilesOutsideTheFolderAreNotRead) {
+  const fs::path outside = folder_.parent_path() / ("limner-outside-mesh-" + std::to_string(::getpid()) + ".obj");
+  std::ofstream(outside) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  for (const std::string& mesh : {"../" + outside.filename().string(), outside.string(), std::string("/etc/passwd")}) {
+    OrderedJson edited = document();
+    edited["objects"][0]["mesh"] = mesh;
+    const OrderedJson error = post_scene(edited, 400);
+    EXPECT_NE(error["error"].get<std::string>().find("outside the scene's folder"), std::string::npos) << error.dump();
+    edited = document();
+    edited["import"] = mesh;
+    EXPECT_NE(post_scene(edited, 400)["error"].get<std::string>().find("outside"), std::string::npos);
+  }
+  // A painterly brush image is a file too.
+  OrderedJson edited = document();
+  edited["styles"]["oil"] = OrderedJson::parse(R"({"look": "painterly", "uv": {"projection": "spherical"}})");
+  edited["styles"]["oil"]["strokes"]["brushes"] = OrderedJson::array({"../brush.png"});
+  EXPECT_NE(post_scene(edited, 400)["error"].get<std::string>().find("outside"), std::string::npos);
+  fs::remove(outside);
+  EXPECT_EQ(get_json("/api/scene")["generation"], 1);
+}
+
+TEST_F(PreviewServerTest, ForeignHostHeadersAreRefused) {
+  const httplib::Result evil = client_->Get("/api/scene", httplib::Headers{{"Host", "evil.example:" + std::to_string(port_)}});
+  ASSERT_TRUE(evil);
+  EXPECT_EQ(evil->status, 403);
+  const httplib::Result local = client_->Get("/api/scene", httplib::Headers{{"Host", "localhost:" + std::to_string(port_)}});
+  ASSERT_TRUE(local);
+  EXPECT_EQ(local->status, 200);
+}
+
+TEST_F(PreviewServerTest, GarbageOnTheSocketDoesNotBringItDown) {
+  const std::string garbage[] = {
+      "GARBAGE\r\n\r\n",
+      "GET\r\n\r\n",
+      "POST /api/scene HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\nContent-Length: 99999\r\n\r\n{",
+      "GET /api/preview?generation=1&level=0&view=%ZZ HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n",
+      std::string("GET / HTTP/1.1\r\nHost: 127.0.0.1\r\nX: ") + std::string(70000, 'a') + "\r\n\r\n",
+      std::string("\0\1\2\3\xff\xfe", 6),
+  };
+  for (const std::string& text : garbage) {
+    const int socket_fd = ::socket(AF_INET, SOCK_STREAM, 0);
+    ASSERT_GE(socket_fd, 0);
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_port = htons(uint16_t(port_));
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    ASSERT_EQ(::connect(socket_fd, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
+    (void)!::send(socket_fd, text.data(), text.size(), MSG_NOSIGNAL);
+    ::shutdown(socket_fd, SHUT_WR);
+    char buffer[256];
+    while (::recv(socket_fd, buffer, sizeof buffer, 0) > 0) {
+    }
+    ::close(socket_fd);
+  }
+  const OrderedJson scene = get_json("/api/scene");
+  EXPECT_EQ(scene["generation"], 1);
+}
+
+TEST_F(PreviewServerTest, LayerViewsShowEachPaintAloneAndAovsAreMapped) {
+  // The demo's layer 0 is a warm orange wash, layer 1 a cool ultramarine one:
+  // alone, each tints the teapot's middle its own way.
+  const OrderedJson scene = get_json("/api/scene");
+  const int full = int(scene["levels"].size()) - 1;
+  auto centre = [&](const std::string& view) {
+    const httplib::Result image = preview(1, full, view);
+    EXPECT_TRUE(image && image->status == 200) << view;
+    const Pixels pixels = decode_png(image ? image->body : std::string(), folder_);
+    std::array<int, 3> sum{0, 0, 0};
+    for (int dy = -2; dy <= 2; ++dy)
+      for (int dx = -2; dx <= 2; ++dx)
+        for (int c = 0; c < 3; ++c) sum[c] += pixels.at(pixels.width / 2 + dx, pixels.height / 2 + dy)[c];
+    return sum;
+  };
+  const auto orange = centre("layer:0");
+  const auto blue = centre("layer:1");
+  const auto both = centre("color");
+  EXPECT_GT(orange[0], orange[2]);
+  EXPECT_GT(blue[2], blue[0]);
+  EXPECT_NE(both, orange);
+  EXPECT_NE(both, blue);
+  // Normals as 0.5 + 0.5·N: the middle of the teapot faces the camera, which
+  // looks from +z, so blue (z) is above one half.
+  const auto normal = centre("aov:N");
+  EXPECT_GT(normal[2], 25 * 128);
+}
+
+TEST_F(PreviewServerTest, TheSavedSceneRendersToThePreviewsPixels) {
+  OrderedJson edited = document();
+  edited["styles"]["watercolor"]["layers"][1]["paint"] = "cerulean_blue";
+  edited["lights"][0]["intensity"] = 1.3;
+  const OrderedJson answer = post_scene(edited);
+  const int full = int(answer["levels"].size()) - 1;
+  const httplib::Result image = preview(2, full);
+  ASSERT_TRUE(image);
+  ASSERT_EQ(image->status, 200);
+  const httplib::Result saved = post("/api/save", R"({"path": "tuned.json"})");
+  ASSERT_TRUE(saved && saved->status == 200);
+  const fs::path rendered = folder_ / "tuned.png";
+  const testing::CommandResult result =
+      testing::run_limner("render " + (folder_ / "tuned.json").string() + " -o " + rendered.string() + " --quiet");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const Pixels from_cli = decode_png_file(rendered);
+  const Pixels from_preview = decode_png(image->body, folder_);
+  ASSERT_EQ(from_cli.width, from_preview.width);
+  ASSERT_EQ(from_cli.height, from_preview.height);
+  ASSERT_EQ(from_cli.channels, from_preview.channels);
+  EXPECT_TRUE(from_cli.values == from_preview.values);
+}
+
+TEST(PreviewSession, ANewerEditCancelsAStaleRender) {
+  const fs::path folder = make_scratch_folder("cancel");
+  OrderedJson scene = small_demo();
+  scene["render"]["width"] = 640;
+  scene["render"]["height"] = 480;
+  scene["render"]["spp"] = 64;  // seconds of work at full size
+  std::ofstream(folder / "scene.json") << scene.dump();
+  PreviewSession session(preview_source_for_file(folder / "scene.json"));
+  const auto start = std::chrono::steady_clock::now();
+  auto render = std::async(std::launch::async, [&] { return session.render(1, 3, "color"); });
+  std::this_thread::sleep_for(std::chrono::milliseconds(150));
+  scene["render"]["paper"] = "#ffffff";
+  session.update(scene);
+  EXPECT_THROW(render.get(), StalePreview);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // The render stopped at a tile boundary instead of running to the end.
+  const auto full_start = std::chrono::steady_clock::now();
+  session.render(2, 3, "color");
+  const double full_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - full_start).count();
+  EXPECT_LT(seconds, 0.8 * full_seconds + 0.15) << "cancelled after " << seconds << " s; a full render takes " << full_seconds;
+  fs::remove_all(folder);
+}
+
+TEST(PreviewSession, PreparationIsReusedUnlessGeometryChanges) {
+  const fs::path folder = make_scratch_folder("reuse");
+  OrderedJson scene = small_demo();
+  std::ofstream(folder / "scene.json") << scene.dump();
+  PreviewSession session(preview_source_for_file(folder / "scene.json"));
+  const SurfaceCacheStats first = surface_cache_stats();
+  // Colours, lights, camera and layer weights: the prepared surface and textures are reused.
+  scene["styles"]["watercolor"]["layers"][0]["paint"] = "hansa_yellow";
+  scene["styles"]["watercolor"]["layers"][1]["k_ambient"] = 0.9;
+  scene["lights"][0]["intensity"] = 0.8;
+  scene["camera"]["position"] = OrderedJson::parse("[3, 2, 3]");
+  session.update(scene);
+  const SurfaceCacheStats after_look = surface_cache_stats();
+  EXPECT_EQ(after_look.surface_misses, first.surface_misses);
+  EXPECT_EQ(after_look.textures_built, first.textures_built);
+  EXPECT_GT(after_look.surface_hits, first.surface_hits);
+  // A texture field parameter builds that layer's texture again, on the same surface.
+  scene["styles"]["watercolor"]["layers"][0]["texture"]["length"] = 0.4;
+  session.update(scene);
+  const SurfaceCacheStats after_texture = surface_cache_stats();
+  EXPECT_EQ(after_texture.surface_misses, first.surface_misses);
+  EXPECT_GT(after_texture.textures_built, after_look.textures_built);
+  // Subdivision is geometry: the surface is prepared anew.
+  scene["objects"][0]["subdivision"] = 2;
+  session.update(scene);
+  EXPECT_GT(surface_cache_stats().surface_misses, after_texture.surface_misses);
+  fs::remove_all(folder);
+}
+
+}  // namespace
+}  // namespace limner

@@ -313,18 +313,22 @@ function entryRow(entry) {
   const mark = element('span', { class: 'mark', title: 'differs from the default', 'aria-hidden': 'true' });
   const label = element('label', { class: 'key', title: entry.description }, mark, entry.key);
   const control = makeControl(entry);
+  // A required key (a layer's kind, an object's mesh) has no default to go back to.
+  const required = entry.default === null || entry.default === undefined;
   const reset = element('button', {
     type: 'button', class: 'reset', 'data-reset': entry.path,
-    title: `reset to the default (${JSON.stringify(entry.default)}): removes the key`,
+    title: required ? 'required: there is no default to reset to'
+                    : `reset to the default (${JSON.stringify(entry.default)}): removes the key`,
     text: '↺', onclick: () => edit(entry.path, undefined),
   });
+  reset.disabled = required;
   const description = element('div', { class: 'desc', text: entry.description });
   row.append(element('div', { class: 'line' }, label, control.element, reset), description);
 
   // The mark, and the control's value unless the user is typing or dragging in it.
   const update = () => {
     const present = getAt(doc, entry.path);
-    row.classList.toggle('changed', present !== undefined && !deepEqual(present, entry.default));
+    row.classList.toggle('changed', !required && present !== undefined && !deepEqual(present, entry.default));
     row.classList.toggle('present', present !== undefined);
     const active = document.activeElement;
     if (row.contains(active) && active.matches('input[type=range], input[type=text], input[type=number]')) return;

@@ -10,9 +10,16 @@
 //   orbit     the camera position (one mouse-drag step)
 //   texture   a layer's LIC length (a texture-field change: that layer's LIC
 //             texture is built again, the curvature and orientation are reused)
+//   orient    the direction field's seed (a geometry change: orientation and
+//             every layer's LIC texture are made again; only the subdivided
+//             mesh, its curvature and its BVH are reused)
+//   paint, no BVH cache   the paint edit again with the Embree BVH cache
+//             emptied before each edit: what every edit cost before that
+//             cache, when the teapot's BVH was built again each time
 // Baseline, in the same process: rendering the first level's image alone on
 // the already prepared scene (no reload, no HTTP, no PNG), so the ratio shows
 // what an edit costs beyond the pixels. Target: first image <= 100 ms.
+#include "render/embree_mesh_cache.h"
 #include "render/render_scene.h"
 #include "render/renderer.h"
 #include "scene/scene_loader.h"
@@ -29,6 +36,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -100,6 +108,7 @@ int main() {
   struct Edit {
     const char* name;
     std::function<void(OrderedJson&, int)> apply;
+    bool empty_bvh_cache = false;
   };
   const Edit edits[] = {
       {"paint", [](OrderedJson& d, int i) { d["styles"]["watercolor"]["layers"][0]["paint"] = i % 2 ? "hansa_yellow" : "brilliant_orange"; }},
@@ -110,25 +119,9 @@ int main() {
          d["camera"]["position"] = {2.3 * std::cos(angle) + 4.0 * std::sin(angle), 2.0, 4.0 * std::cos(angle) - 2.3 * std::sin(angle)};
        }},
       {"texture", [](OrderedJson& d, int i) { d["styles"]["watercolor"]["layers"][0]["texture"]["length"] = 0.2 + 0.01 * i; }},
+      {"orient", [](OrderedJson& d, int i) { d["styles"]["watercolor"]["orientation"]["seed"] = 100 + i; }},
+      {"paint, no BVH cache", [](OrderedJson& d, int i) { d["styles"]["watercolor"]["layers"][0]["paint"] = i % 2 ? "hansa_yellow" : "brilliant_orange"; }, true},
   };
-  const int runs = 11;
-  std::printf("  %-8s %28s %28s\n", "edit", "first image ms (median/max)", "fully refined ms (median/max)");
-  double worst_first_median = 0.0;
-  for (const Edit& edit : edits) {
-    Latency latency;
-    for (int i = 0; i <= runs; ++i) {
-      OrderedJson document = base;
-      edit.apply(document, i + 1);
-      Latency* target = &latency;
-      Latency warmup;
-      if (i == 0) target = &warmup;  // the first edit of a kind warms its caches
-      if (!measure_edit(client, document, *target)) return 1;
-    }
-    std::printf("  %-8s %18.1f / %6.1f %19.1f / %7.1f\n", edit.name, median(latency.first), maximum(latency.first),
-                median(latency.full), maximum(latency.full));
-    worst_first_median = std::max(worst_first_median, median(latency.first));
-  }
-
   // The baseline: level 0's pixels alone, on the prepared scene.
   const SceneDesc scene = load_demo_scene();
   const RenderScene prepared(scene);
@@ -143,10 +136,31 @@ int main() {
     render_image(prepared, render_options);
     pixels_only.push_back(milliseconds_since(start));
   }
-  std::printf("  baseline: level 0 pixels alone (%dx%d, %d spp): %.2f ms median\n", sizes[0].width, sizes[0].height,
-              sizes[0].spp, median(pixels_only));
-  std::printf("  ratio first image (slowest edit kind, median) / baseline: %.1f   (first image target <= 100 ms: %s)\n",
-              worst_first_median / median(pixels_only), worst_first_median <= 100.0 ? "met" : "NOT met");
+  const double baseline = median(pixels_only);
+  std::printf("  baseline: level 0 pixels alone (%dx%d, %d spp, prepared scene, no HTTP): %.2f ms median of 21\n",
+              sizes[0].width, sizes[0].height, sizes[0].spp, baseline);
+
+  const int runs = 11;
+  std::printf("  %-20s %28s %10s %30s\n", "edit", "first image ms (median/max)", "/baseline", "fully refined ms (median/max)");
+  double worst_first_median = 0.0;
+  for (const Edit& edit : edits) {
+    Latency latency;
+    for (int i = 0; i <= runs; ++i) {
+      OrderedJson document = base;
+      edit.apply(document, i + 1);
+      Latency* target = &latency;
+      Latency warmup;
+      if (i == 0) target = &warmup;  // the first edit of a kind warms its caches
+      if (edit.empty_bvh_cache) clear_embree_mesh_cache();
+      if (!measure_edit(client, document, *target)) return 1;
+    }
+    std::printf("  %-20s %18.1f / %6.1f %10.1f %21.1f / %7.1f\n", edit.name, median(latency.first),
+                maximum(latency.first), median(latency.first) / baseline, median(latency.full), maximum(latency.full));
+    if (std::string(edit.name) != "orient" && !edit.empty_bvh_cache) worst_first_median = std::max(worst_first_median, median(latency.first));
+  }
+
+  std::printf("  slowest median first image of a look, light, camera or texture edit: %.1f ms (target <= 100 ms: %s)\n",
+              worst_first_median, worst_first_median <= 100.0 ? "met" : "NOT met");
   server.stop();
   serving.join();
   std::filesystem::remove_all(folder);

@@ -1,5 +1,6 @@
 #include "core/json_document.h"
 
+#include "core/file_confinement.h"
 #include "core/json_position_scanner.h"
 
 #include <algorithm>
@@ -155,14 +156,10 @@ std::filesystem::path JsonDocument::resolve_file(const std::string& path, const 
   namespace fs = std::filesystem;
   const fs::path file = fs::path(path).is_absolute() ? fs::path(path) : directory_ / path;
   if (confined_to_.empty()) return file;
-  std::error_code error;
-  fs::path resolved = fs::weakly_canonical(fs::absolute(file), error);
-  if (error) resolved = fs::absolute(file).lexically_normal();
-  const fs::path inside = resolved.lexically_relative(confined_to_);
-  if (inside.empty() || *inside.begin() == "..")
+  if (!path_inside_folder(file, confined_to_))
     throw_input_error(where, "'" + path + "' is outside the scene's folder " + confined_to_.string() +
                                  "; the preview server reads only files inside it");
-  return resolved;
+  return file;
 }
 
 void JsonDocument::mark_override(const JsonPointer& pointer, const std::string& origin) {

@@ -43,6 +43,8 @@ class JsonDocument {
   // path that leaves the folder (after "..", symbolic links) is a BadInput
   // error at `where`.
   std::filesystem::path resolve_file(const std::string& path, const SourceLocation& where) const;
+  // The folder files are confined to; empty when they are not.
+  const std::filesystem::path& confined_folder() const { return confined_to_; }
 
   // Location of the value at `pointer`; for a value that has no recorded
   // position (added by code or --set) the nearest recorded ancestor's, or the

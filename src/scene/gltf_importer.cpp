@@ -13,6 +13,8 @@
 // the renderer treats it as a plain scale factor on the light's colour.
 #include "scene/importer.h"
 
+#include "core/file_confinement.h"
+
 #include <tiny_gltf.h>
 
 #include <algorithm>
@@ -28,6 +30,17 @@ namespace {
 
 // Images are never decoded: limner takes no colours from glTF materials, and a
 // missing or undecodable texture should not stop a mesh from loading.
+// tinygltf opens a glTF file's buffers and images itself; under a file
+// confinement (the preview server) each must lie inside the scene's folder.
+bool read_confined_file(std::vector<unsigned char>* out, std::string* error, const std::string& path, void* user) {
+  if (!file_allowed(path)) {
+    if (error) *error += "'" + path + "' is outside the scene's folder " + confined_folder().string() +
+                         "; the preview server reads only files inside it";
+    return false;
+  }
+  return tinygltf::ReadWholeFile(out, error, path, user);
+}
+
 bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
                 void*) {
   return true;
@@ -556,6 +569,9 @@ ImportedScene imported_scene_at(const ImportedScene& scene, double seconds) {
 ImportedScene import_gltf(const std::filesystem::path& file, const SourceLocation& where) {
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(skip_image, nullptr);
+  if (!confined_folder().empty())
+    loader.SetFsCallbacks({&tinygltf::FileExists, &tinygltf::ExpandFilePath, &read_confined_file,
+                           &tinygltf::WriteWholeFile, nullptr});
   tinygltf::Model model;
   std::string error, warning;
   std::string extension = file.extension().string();

@@ -4,10 +4,14 @@
 // ignored (for glTF use import_gltf: Assimp 5.2 gets glTF cameras wrong).
 #include "scene/importer.h"
 
+#include "core/file_confinement.h"
+
+#include <assimp/DefaultIOSystem.h>
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <filesystem>
 #include <fstream>
 #include <system_error>
 
@@ -124,6 +128,23 @@ class MeshFileReader {
   std::vector<std::optional<std::shared_ptr<const TriangleMesh>>> meshes_;
 };
 
+// Assimp opens side files itself (an OBJ's .mtl, a glTF's buffers); under a
+// file confinement (the preview server) each must lie inside the scene's folder.
+class ConfinedIOSystem : public Assimp::DefaultIOSystem {
+ public:
+  explicit ConfinedIOSystem(std::filesystem::path folder) : folder_(std::move(folder)) {}
+  bool Exists(const char* file) const override {
+    return path_inside_folder(file, folder_) && Assimp::DefaultIOSystem::Exists(file);
+  }
+  Assimp::IOStream* Open(const char* file, const char* mode) override {
+    if (!path_inside_folder(file, folder_)) return nullptr;
+    return Assimp::DefaultIOSystem::Open(file, mode);
+  }
+
+ private:
+  std::filesystem::path folder_;
+};
+
 }  // namespace
 
 ImportedScene import_mesh_file(const std::filesystem::path& file, const SourceLocation& where) {
@@ -139,6 +160,7 @@ ImportedScene import_mesh_file(const std::filesystem::path& file, const SourceLo
   // No aiProcess_ConvertToLeftHanded (limner is right-handed, like the files)
   // and no aiProcess_FlipUVs: texture coordinates stay as the file stores them.
   Assimp::Importer importer;
+  if (!confined_folder().empty()) importer.SetIOHandler(new ConfinedIOSystem(confined_folder()));
   const aiScene* scene = importer.ReadFile(label, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                                                       aiProcess_GenSmoothNormals | aiProcess_SortByPType);
   if (!scene) {

@@ -1,5 +1,7 @@
 #include "scene/scene_loader.h"
 
+#include "core/file_confinement.h"
+
 #include "scene/animation.h"
 #include "scene/builtin_meshes.h"
 #include "scene/importer.h"
@@ -311,6 +313,8 @@ CameraDesc frame_objects(const std::vector<ObjectDesc>& objects, float fov_degre
 
 SceneDesc load_scene_document(std::shared_ptr<JsonDocument> document, const std::vector<std::string>& overrides,
                               std::optional<double> frame) {
+  // The importers check the files they open themselves (glTF buffers, OBJ materials) against this.
+  const ScopedFileConfinement confinement(document->confined_folder());
   // An empty `render` object lets --set render.width=… work on any scene.
   if (document->root().is_object() && !document->root().contains("render")) document->root()["render"] = Json::object();
   for (const std::string& assignment : overrides) apply_override(*document, assignment);
@@ -420,6 +424,7 @@ SceneDesc load_demo_scene(const std::vector<std::string>& overrides) {
 }
 
 Animation read_scene_animation(const JsonDocument& base, const std::vector<std::string>& overrides) {
+  const ScopedFileConfinement confinement(base.confined_folder());
   auto document = std::make_shared<JsonDocument>(base);
   if (document->root().is_object() && !document->root().contains("render")) document->root()["render"] = Json::object();
   for (const std::string& assignment : overrides) apply_override(*document, assignment);

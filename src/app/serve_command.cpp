@@ -9,6 +9,8 @@
 #include <pthread.h>
 #include <signal.h>
 
+#include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -65,15 +67,29 @@ int run_serve(const ServeArguments& arguments) {
   if (!arguments.quiet)
     std::cerr << "limner: Save writes into " << session.folder().string() << "; press Ctrl+C to stop\n";
 
-  std::thread stopper([&server, signals] {
+  std::atomic<bool> running{true};
+  std::atomic<bool> signalled{false};
+  std::thread stopper([&] {
     int received = 0;
     sigwait(&signals, &received);
-    server.stop();
+    if (!running) return;  // woken by the main thread below
+    signalled = true;
+    // A second Ctrl+C ends the process at once: this thread takes it with the default action.
+    signal(SIGINT, SIG_DFL);
+    signal(SIGTERM, SIG_DFL);
+    pthread_sigmask(SIG_UNBLOCK, &signals, nullptr);
+    session.stop_renders();
+    // stop() is lost if it comes before the listener runs, so it is repeated until run() returns.
+    while (running) {
+      server.stop();
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
   });
-  server.run();
-  // Stopped by a signal, or the listener failed: make sure the stopper ends too.
-  pthread_kill(stopper.native_handle(), SIGTERM);
+  const bool listened = server.run();
+  running = false;
+  if (!signalled) pthread_kill(stopper.native_handle(), SIGTERM);
   stopper.join();
+  if (!listened && !signalled) throw_render_error("the server stopped listening on " + server.url());
   if (!arguments.quiet) std::cerr << "limner: stopped\n";
   return 0;
 }

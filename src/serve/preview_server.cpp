@@ -5,6 +5,8 @@
 
 #include <httplib.h>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <charconv>
 
@@ -33,8 +35,35 @@ std::string location_text(const SourceLocation& where) {
   return text;
 }
 
+// Deeper than any scene: a body nested deeper is refused before parsing,
+// because copying and printing JSON recurse once per level.
+constexpr int kMaxNesting = 128;
+
+// The deepest nesting of arrays and objects in `text` (strings skipped).
+int nesting_depth(const std::string& text) {
+  int depth = 0, deepest = 0;
+  bool in_string = false, escaped = false;
+  for (const char c : text) {
+    if (in_string) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') in_string = false;
+      continue;
+    }
+    if (c == '"') in_string = true;
+    else if (c == '[' || c == '{') deepest = std::max(deepest, ++depth);
+    else if (c == ']' || c == '}') --depth;
+  }
+  return deepest;
+}
+
 // The request body as a JSON object, or a 400 (returns false).
 bool parse_body(const httplib::Request& request, httplib::Response& response, OrderedJson& body) {
+  if (nesting_depth(request.body) > kMaxNesting) {
+    send_error(response, 400, "the request body nests arrays or objects more than " + std::to_string(kMaxNesting) +
+                                  " deep");
+    return false;
+  }
   try {
     body = OrderedJson::parse(request.body);
   } catch (const nlohmann::json::parse_error& error) {
@@ -73,28 +102,48 @@ bool query_number(const httplib::Request& request, httplib::Response& response, 
   return true;
 }
 
-bool is_loopback(const std::string& host) { return host == "127.0.0.1" || host == "localhost" || host == "::1"; }
+bool is_loopback(const std::string& host) {
+  return host == "localhost" || host == "::1" || host.rfind("127.", 0) == 0;
+}
+
+// "name" of "name:port" / "[v6]:port".
+std::string host_name(const std::string& header) {
+  if (!header.empty() && header.front() == '[') return header.substr(0, header.find(']') + 1);
+  return header.substr(0, header.find(':'));
+}
+
+bool is_ip_literal(const std::string& name) {
+  if (!name.empty() && name.front() == '[') return true;
+  return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) { return (c >= '0' && c <= '9') || c == '.'; });
+}
 
 }  // namespace
 
 PreviewServer::PreviewServer(PreviewSession& session, PreviewServerOptions options)
     : session_(session), options_(std::move(options)), server_(std::make_unique<httplib::Server>()) {
   server_->set_payload_max_length(options_.max_body_bytes);
-  server_->set_read_timeout(10, 0);
+  // Short timeouts and more workers than the library's 8: a client that opens
+  // connections and sends nothing must not starve the page.
+  server_->set_read_timeout(3, 0);
   server_->set_write_timeout(10, 0);
+  server_->set_keep_alive_timeout(3);
+  server_->new_task_queue = [] { return new httplib::ThreadPool(32); };
   add_routes();
 }
 
 PreviewServer::~PreviewServer() { stop(); }
 
 bool PreviewServer::host_allowed(const std::string& host_header) const {
-  // Bound to loopback, only loopback names may be asked for: a page on another
-  // site cannot reach the server through a DNS name that it re-points here.
-  if (!is_loopback(options_.host)) return true;
-  const std::string port = ":" + std::to_string(port_);
-  for (const char* name : {"127.0.0.1", "localhost", "[::1]"})
-    if (host_header == name || host_header == std::string(name) + port) return true;
-  return false;
+  // A page on another site could reach the server through a DNS name that it
+  // re-points here (DNS rebinding), so names are refused: bound to loopback,
+  // only loopback names; bound elsewhere, IP addresses, localhost and this
+  // machine's own name.
+  const std::string name = host_name(host_header);
+  if (is_loopback(options_.host)) return name == "localhost" || name == "[::1]" || name.rfind("127.", 0) == 0;
+  if (name.empty()) return false;
+  if (is_ip_literal(name) || name == "localhost") return true;
+  char machine[256] = {};
+  return ::gethostname(machine, sizeof machine - 1) == 0 && name == machine;
 }
 
 void PreviewServer::add_routes() {
@@ -110,6 +159,12 @@ void PreviewServer::add_routes() {
     }
     if (request.method == "POST" && request.get_header_value("Content-Type").rfind("application/json", 0) != 0) {
       send_error(response, 415, "POST bodies must be sent as Content-Type: application/json");
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    // The body limit holds only for a declared length: a chunked or unbounded
+    // body is refused before it is read.
+    if (request.method == "POST" && (request.has_header("Transfer-Encoding") || !request.has_header("Content-Length"))) {
+      send_error(response, 411, "POST bodies need a Content-Length (chunked bodies are not accepted)");
       return httplib::Server::HandlerResponse::Handled;
     }
     return httplib::Server::HandlerResponse::Unhandled;
@@ -226,7 +281,7 @@ int PreviewServer::bind() {
   return port_;
 }
 
-void PreviewServer::run() { server_->listen_after_bind(); }
+bool PreviewServer::run() { return server_->listen_after_bind(); }
 
 void PreviewServer::stop() {
   if (server_) server_->stop();

@@ -34,8 +34,9 @@ class PreviewServer {
 
   // Binds the address; returns the port. Throws BadInput when it cannot be bound.
   int bind();
-  // Serves until stop() (from another thread or a signal handler's helper thread).
-  void run();
+  // Serves until stop() (from another thread or a signal handler's helper
+  // thread); false when the listener failed rather than being stopped.
+  bool run();
   void stop();
   // "http://127.0.0.1:8080/" once bound.
   std::string url() const;

@@ -14,6 +14,7 @@
 #include "serve/aov_display.h"
 #include "serve/parameter_schema.h"
 
+#include <stdlib.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -71,7 +72,7 @@ SourceLocation request_part(const std::string& part) {
 OrderedJson with_explicit_watercolor_layers(OrderedJson document) {
   if (!document.is_object() || !document.contains("styles") || !document["styles"].is_object()) return document;
   for (auto& [name, style] : document["styles"].items())
-    if (style.is_object() && style.value("look", "") == "watercolor" && !style.contains("layers"))
+    if (style.is_object() && style.contains("look") && style["look"] == "watercolor" && !style.contains("layers"))
       style["layers"] = OrderedJson::parse(default_watercolor_layers_json().dump());
   return document;
 }
@@ -125,10 +126,10 @@ PreviewSession::PreviewSession(PreviewSource source, PreviewSessionOptions optio
       folder_(canonical_folder(source.folder)),
       save_name_(std::move(source.save_name)),
       options_(options) {
-  static std::atomic<int> sessions{0};
-  scratch_ = fs::temp_directory_path() /
-             ("limner-serve-" + std::to_string(::getpid()) + "-" + std::to_string(sessions.fetch_add(1)));
-  fs::create_directories(scratch_);
+  // A folder of our own (mkdtemp: fresh, mode 0700), not a predictable name another user could prepare.
+  std::string scratch = (fs::temp_directory_path() / "limner-serve-XXXXXX").string();
+  if (!::mkdtemp(scratch.data())) throw_render_error("cannot make a temporary folder in " + fs::temp_directory_path().string());
+  scratch_ = scratch;
   snapshot_ = make_snapshot(source.document_text, 1);
   generation_ = 1;
 }
@@ -189,7 +190,13 @@ OrderedJson PreviewSession::update(const OrderedJson& document) {
   if (!document.is_object())
     throw_input_error(request_part("request"), "\"document\" must be a JSON object (a limner scene)");
   // Loaded outside the lock: a slow load (new geometry) must not block previews of the current scene.
-  std::shared_ptr<Snapshot> next = make_snapshot(pretty(with_explicit_watercolor_layers(document)), 0);
+  std::shared_ptr<Snapshot> next;
+  try {
+    next = make_snapshot(pretty(with_explicit_watercolor_layers(document)), 0);
+  } catch (const nlohmann::json::exception& error) {
+    // A reader that met a value of an unexpected type before checking it.
+    throw_input_error(request_part("document"), std::string("the scene has a value of the wrong type: ") + error.what());
+  }
   {
     const std::lock_guard<std::mutex> lock(state_mutex_);
     next->generation = generation_.load() + 1;
@@ -224,6 +231,7 @@ OrderedJson PreviewSession::describe() const {
                       {"up", vector_json(up)},
                       {"fov", shortest(camera.fov_degrees)},
                       {"ortho_height", shortest(camera.ortho_height)}};
+  result["render_size"] = {{"width", scene.render.width}, {"height", scene.render.height}, {"spp", scene.render.spp}};
   OrderedJson levels = OrderedJson::array();
   for (const PreviewLevel& level : snapshot->levels)
     levels.push_back({{"width", level.width}, {"height", level.height}, {"spp", level.spp}});
@@ -279,8 +287,14 @@ PreviewImage PreviewSession::render(uint64_t generation, int level, const std::s
         return PreviewImage{cached.png, generation, level, 0.0};
   }
 
+  // The page asks for one image at a time, so a newer request means the
+  // older one is no longer wanted (another view, another level): it stops too.
+  const uint64_t request = ++requests_;
   const std::lock_guard<std::mutex> render_lock(render_mutex_);
-  if (generation_.load() != generation) throw StalePreview();
+  auto superseded = [this, generation, request] {
+    return stopped_.load() || generation_.load() != generation || requests_.load() != request;
+  };
+  if (superseded()) throw StalePreview();
   const auto start = std::chrono::steady_clock::now();
   const PreviewLevel& size = snapshot->levels[size_t(level)];
   options.threads = options_.threads;
@@ -288,7 +302,7 @@ PreviewImage PreviewSession::render(uint64_t generation, int level, const std::s
   options.width = size.width;
   options.height = size.height;
   options.spp = size.spp;
-  options.cancelled = [this, generation] { return generation_.load() != generation; };
+  options.cancelled = superseded;
   ImageBuffer image;
   try {
     image = render_image(*snapshot->render_scene, options);
@@ -320,18 +334,23 @@ SaveResult PreviewSession::save(const std::string& path, bool overwrite) {
   using Reason = SaveRefused::Reason;
   if (path.empty() || path.find('\0') != std::string::npos)
     throw SaveRefused(Reason::Forbidden, "give a file name ending in .json");
-  const fs::path requested(path);
-  if (requested.extension() != ".json")
-    throw SaveRefused(Reason::Forbidden, "a scene is saved as a .json file, got '" + path + "'");
   std::error_code error;
-  fs::path target = fs::weakly_canonical(folder_ / requested, error);
+  const fs::path target = fs::weakly_canonical(folder_ / fs::path(path), error);
   if (error) throw SaveRefused(Reason::Forbidden, "cannot resolve '" + path + "': " + error.message());
   if (!inside_folder(target, folder_))
     throw SaveRefused(Reason::Forbidden, "'" + path + "' is outside the scene's folder " + folder_.string());
-  if (fs::is_directory(target, error)) throw SaveRefused(Reason::Forbidden, "'" + path + "' is a folder");
-  if (!fs::is_directory(target.parent_path(), error))
-    throw SaveRefused(Reason::Forbidden, "the folder of '" + path + "' does not exist");
+  // The scene's own folder only: its relative paths (meshes, imports, brushes) stay right.
+  if (target.parent_path() != folder_)
+    throw SaveRefused(Reason::Forbidden, "'" + path + "' is in a sub-folder; a scene is saved beside the one it came "
+                                         "from (in " + folder_.string() + ") so that its relative paths stay right");
+  if (target.extension() != ".json")
+    throw SaveRefused(Reason::Forbidden, "a scene is saved as a .json file, got '" + path + "'");
+  const fs::file_status status = fs::symlink_status(target, error);
+  if (fs::is_symlink(status)) throw SaveRefused(Reason::Forbidden, "'" + path + "' is a symbolic link");
+  if (fs::exists(status) && !fs::is_regular_file(status))
+    throw SaveRefused(Reason::Forbidden, "'" + path + "' is not a regular file");
 
+  const std::lock_guard<std::mutex> save_lock(save_mutex_);  // one save at a time: the exists check holds
   const std::shared_ptr<const Snapshot> snapshot = current();
   SaveResult result;
   result.path = target.lexically_relative(folder_).generic_string();

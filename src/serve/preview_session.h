@@ -47,7 +47,7 @@ struct PreviewImage {
 
 // A request for a generation that is no longer current, or whose render a newer edit cancelled.
 struct StalePreview : std::runtime_error {
-  StalePreview() : std::runtime_error("stale: a newer edit replaced this generation") {}
+  StalePreview() : std::runtime_error("stale: a newer edit or preview request replaced this one") {}
 };
 
 // Save refused: the path leaves the folder or is not a .json file (Forbidden), or exists (Exists).
@@ -81,13 +81,19 @@ class PreviewSession {
   uint64_t generation() const { return generation_.load(); }
 
   // Level `level` of `generation`, as `view` ("color", "layer:K" or "aov:NAME").
-  // Throws StalePreview, or BadInput for a level or view that does not exist.
+  // Throws StalePreview when the generation is not current, or when a newer
+  // edit or a newer render request stopped it (the page asks one at a time);
+  // BadInput for a level or view that does not exist.
   PreviewImage render(uint64_t generation, int level, const std::string& view);
 
-  // Writes the current document to `path` (relative to the folder, .json).
+  // Writes the current document to `path`: a .json file name in the scene's
+  // folder (not a sub-folder, so the scene's relative paths stay right).
   SaveResult save(const std::string& path, bool overwrite);
 
   const std::filesystem::path& folder() const { return folder_; }
+
+  // Shutting down: every render running or asked for from now on stops as stale.
+  void stop_renders() { stopped_ = true; }
 
  private:
   struct Snapshot;
@@ -103,7 +109,10 @@ class PreviewSession {
   mutable std::mutex state_mutex_;  // guards snapshot_ and cache_
   std::shared_ptr<const Snapshot> snapshot_;
   std::atomic<uint64_t> generation_{0};
+  std::atomic<bool> stopped_{false};
+  std::atomic<uint64_t> requests_{0};  // preview renders asked for; the newest wins
   std::mutex render_mutex_;  // one render at a time: it already uses every core
+  std::mutex save_mutex_;
   struct CachedImage {
     uint64_t generation;
     int level;

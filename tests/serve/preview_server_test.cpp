@@ -262,6 +262,30 @@ TEST_F(PreviewServerTest, BadRequestBodiesGet400Or415) {
   EXPECT_EQ(get_json("/api/scene")["generation"], 1);
 }
 
+TEST_F(PreviewServerTest, DeepNestingAndUnboundedBodiesAreRefused) {
+  const std::string deep = "{\"document\": {\"objects\": " + std::string(100000, '[') + std::string(100000, ']') + "}}";
+  const httplib::Result nested = post("/api/scene", deep);
+  ASSERT_TRUE(nested);
+  EXPECT_EQ(nested->status, 400) << nested->body;
+  // A wrong type where the loader expects a look name is a 400 too, not a failure of the server.
+  OrderedJson edited = document();
+  edited["styles"]["watercolor"]["look"] = 5;
+  EXPECT_EQ(post_scene(edited, 400)["error"].is_string(), true);
+  // Chunked bodies have no length to check against the limit.
+  httplib::Headers headers;
+  const httplib::Result chunked = client_->Post(
+      "/api/scene", headers,
+      [](size_t offset, httplib::DataSink& sink) {
+        if (offset == 0) sink.write("{\"document\": {}}", 16);
+        sink.done();
+        return true;
+      },
+      "application/json");
+  ASSERT_TRUE(chunked);
+  EXPECT_EQ(chunked->status, 411);
+  EXPECT_EQ(get_json("/api/scene")["generation"], 1);
+}
+
 TEST_F(PreviewServerTest, BadPreviewQueriesGet400) {
   for (const char* path : {"/api/preview", "/api/preview?generation=1", "/api/preview?generation=x&level=0",
                            "/api/preview?generation=1&level=-1", "/api/preview?generation=1&level=9",
@@ -334,20 +358,25 @@ TEST_F(PreviewServerTest, SaveRefusesPathsOutsideTheFolder) {
   fs::create_directory_symlink(outside, folder_ / "link");
   fs::create_directories(folder_ / "sub");
   const std::string absolute = (outside / "x.json").string();
+  fs::create_symlink(outside / "target.json", folder_ / "dangling.json");
+  std::ofstream(folder_ / "mesh.obj") << "v 0 0 0\n";
+  fs::create_symlink(folder_ / "mesh.obj", folder_ / "alias.json");
   for (const std::string& path : {std::string("../escape.json"), std::string("sub/../../escape.json"), absolute,
                                   std::string("link/x.json"), std::string("notes.txt"), std::string(""),
-                                  std::string("sub"), std::string("missing/x.json")}) {
+                                  std::string("sub"), std::string("missing/x.json"), std::string("sub/x.json"),
+                                  std::string("dangling.json"), std::string("alias.json")}) {
     const httplib::Result result = post("/api/save", OrderedJson{{"path", path}, {"overwrite", true}}.dump());
     ASSERT_TRUE(result) << path;
     EXPECT_EQ(result->status, 403) << path << " → " << result->body;
   }
   EXPECT_TRUE(fs::is_empty(outside));
   EXPECT_FALSE(fs::exists(folder_.parent_path() / "escape.json"));
-  // Inside a sub-folder is fine.
-  const httplib::Result inside = post("/api/save", R"({"path": "sub/../sub/ok.json"})");
+  EXPECT_EQ(read_file(folder_ / "mesh.obj"), "v 0 0 0\n");
+  // A path that comes back into the folder is fine.
+  const httplib::Result inside = post("/api/save", R"({"path": "sub/../ok.json"})");
   ASSERT_TRUE(inside);
   EXPECT_EQ(inside->status, 200) << inside->body;
-  EXPECT_TRUE(fs::exists(folder_ / "sub" / "ok.json"));
+  EXPECT_TRUE(fs::exists(folder_ / "ok.json"));
   fs::remove_all(outside);
 }
 
@@ -370,6 +399,42 @@ TEST_F(PreviewServerTest, SceneFilesOutsideTheFolderAreNotRead) {
   EXPECT_NE(post_scene(edited, 400)["error"].get<std::string>().find("outside"), std::string::npos);
   fs::remove(outside);
   EXPECT_EQ(get_json("/api/scene")["generation"], 1);
+}
+
+// A one-triangle glTF whose buffer is the file `buffer_uri`, and that buffer at `buffer_file`.
+void write_triangle_gltf(const fs::path& gltf, const std::string& buffer_uri, const fs::path& buffer_file) {
+  const float positions[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  const uint16_t indices[4] = {0, 1, 2, 0};
+  std::ofstream bin(buffer_file, std::ios::binary);
+  bin.write(reinterpret_cast<const char*>(positions), sizeof positions);
+  bin.write(reinterpret_cast<const char*>(indices), sizeof indices);
+  bin.close();
+  OrderedJson model = OrderedJson::parse(R"({
+    "asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
+    "buffers": [{"byteLength": 44}],
+    "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 36, "target": 34962},
+                    {"buffer": 0, "byteOffset": 36, "byteLength": 6, "target": 34963}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]},
+                  {"bufferView": 1, "componentType": 5123, "count": 3, "type": "SCALAR"}]})");
+  model["buffers"][0]["uri"] = buffer_uri;
+  std::ofstream(gltf) << model.dump();
+}
+
+TEST_F(PreviewServerTest, FilesThatSceneFilesNameMustBeInsideTheFolderToo) {
+  // Control: a glTF with its buffer beside it loads.
+  write_triangle_gltf(folder_ / "inside.gltf", "inside.bin", folder_ / "inside.bin");
+  OrderedJson edited = document();
+  edited["objects"][0]["mesh"] = "inside.gltf";
+  edited["objects"][0]["subdivision"] = 0;
+  post_scene(edited, 200);
+  // The same glTF reading its buffer from outside the folder is refused.
+  const fs::path outside_bin = folder_.parent_path() / ("limner-outside-" + std::to_string(::getpid()) + ".bin");
+  write_triangle_gltf(folder_ / "leaky.gltf", "../" + outside_bin.filename().string(), outside_bin);
+  edited["objects"][0]["mesh"] = "leaky.gltf";
+  const OrderedJson error = post_scene(edited, 400);
+  EXPECT_NE(error["error"].get<std::string>().find("outside the scene's folder"), std::string::npos) << error.dump();
+  fs::remove(outside_bin);
 }
 
 TEST_F(PreviewServerTest, ForeignHostHeadersAreRefused) {
@@ -483,8 +548,26 @@ TEST(PreviewSession, ANewerEditCancelsAStaleRender) {
   fs::remove_all(folder);
 }
 
+TEST(PreviewSession, ANewerRequestCancelsAnOlderRender) {
+  // The page switches views: the full level of the old view is not wanted any more.
+  const fs::path folder = make_scratch_folder("supersede");
+  OrderedJson scene = small_demo();
+  scene["render"]["width"] = 640;
+  scene["render"]["height"] = 480;
+  scene["render"]["spp"] = 64;
+  std::ofstream(folder / "scene.json") << scene.dump();
+  PreviewSession session(preview_source_for_file(folder / "scene.json"));
+  auto render = std::async(std::launch::async, [&] { return session.render(1, 3, "color"); });
+  std::this_thread::sleep_for(std::chrono::milliseconds(150));
+  const PreviewImage small = session.render(1, 0, "aov:N");
+  EXPECT_FALSE(small.png.empty());
+  EXPECT_THROW(render.get(), StalePreview);
+  fs::remove_all(folder);
+}
+
 TEST(PreviewSession, PreparationIsReusedUnlessGeometryChanges) {
   const fs::path folder = make_scratch_folder("reuse");
+  clear_surface_cache();  // other tests in this process may have prepared these surfaces already
   OrderedJson scene = small_demo();
   std::ofstream(folder / "scene.json") << scene.dump();
   PreviewSession session(preview_source_for_file(folder / "scene.json"));

@@ -699,6 +699,13 @@ function editableCamera() {
     doc.camera.position = [...resolved.position];
     doc.camera.look_at = [...resolved.look_at];
     doc.camera.up = [...resolved.up];
+    // An imported camera's aspect ratio may have set the image size; keep that size.
+    const size = scene.render_size;
+    if (size && (!doc.render || typeof doc.render !== 'object')) doc.render = {};
+    if (size && doc.render.width === undefined && doc.render.height === undefined) {
+      doc.render.width = size.width;
+      doc.render.height = size.height;
+    }
   }
   const camera = doc.camera;
   return {

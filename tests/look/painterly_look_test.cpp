@@ -520,3 +520,20 @@ TEST(PainterlyLook, ReportsItsAovChannels) {
 
 }  // namespace
 }  // namespace limner
+
+namespace limner {
+namespace {
+
+// The preview's layer breakdown indexes the stack by layer_names(): every
+// compositing and outline placement must name exactly the layers it stacks.
+TEST(PainterlyLook, LayerNamesMatchTheStackShadeMakes) {
+  for (const char* style : {R"({"strokes": {"layers": 3}})", R"({"strokes": {"layers": 3}, "outline": {"above_strokes": true}})",
+                            R"({"strokes": {"layers": 2}, "compositing": "km"})", R"({"strokes": {"layers": 0}})"}) {
+    const auto look = make_look(style);
+    const ShadeResult result = shade(*look, point_at_view_angle(20.0f), std::vector<LightSample>{directional(Vec3f(0, 0, 1))});
+    EXPECT_EQ(result.stack.layers.size(), look->layer_names().size()) << style;
+  }
+}
+
+}  // namespace
+}  // namespace limner

@@ -8,6 +8,7 @@
 // --frames` does (files are not written). Reports the first frame's time, the
 // mean and the slowest of the other 47, their ratio, the preparation cache's
 // counts and the peak resident memory (getrusage ru_maxrss).
+#include "bench_timing.h"
 #include "look/surface_preparation.h"
 #include "render/embree_mesh_cache.h"
 #include "render/render_mesh_cache.h"
@@ -27,9 +28,7 @@ namespace {
 
 using namespace limner;
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
+using bench::seconds_since;
 
 struct FrameTime {
   double load = 0.0, prepare = 0.0, render = 0.0;

@@ -6,6 +6,7 @@
 // switched to phong (`--look phong`), both in this process, each the median
 // of several runs after a warm-up. Target: painterly ≤ 3× phong.
 // Speed is measured here, never asserted in tests.
+#include "bench_timing.h"
 #include "render/renderer.h"
 #include "scene/scene_loader.h"
 
@@ -22,19 +23,7 @@
 namespace {
 
 using namespace limner;
-
-// Median of `runs` timings of `work`, after one warm-up run.
-double median_seconds(int runs, const std::function<void()>& work) {
-  work();
-  std::vector<double> times;
-  for (int i = 0; i < runs; ++i) {
-    const auto start = std::chrono::steady_clock::now();
-    work();
-    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-  }
-  std::sort(times.begin(), times.end());
-  return times[times.size() / 2];
-}
+using bench::median_seconds;
 
 int bench_painterly_against_phong(int runs) {
   const std::string file = std::string(LIMNER_SOURCE_DIR) + "/examples/painterly/still-life.json";

@@ -5,6 +5,7 @@
 // phong vs visibility: the demo scene at 1920×1080, 1 spp, rendered with the
 // phong look, beside a baseline that traces exactly the same camera and shadow
 // rays with Embree and nothing else. Target: phong ≤ 1.5× the baseline.
+#include "bench_timing.h"
 #include "render/renderer.h"
 #include "scene/scene_loader.h"
 
@@ -19,19 +20,7 @@
 namespace {
 
 using namespace limner;
-
-// Median of `runs` timings of `work`, after one warm-up run.
-double median_seconds(int runs, const std::function<void()>& work) {
-  work();
-  std::vector<double> times;
-  for (int i = 0; i < runs; ++i) {
-    const auto start = std::chrono::steady_clock::now();
-    work();
-    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-  }
-  std::sort(times.begin(), times.end());
-  return times[times.size() / 2];
-}
+using bench::median_seconds;
 
 void bench_phong_against_visibility() {
   const SceneDesc scene = load_demo_scene({"render.width=1920", "render.height=1080", "render.spp=1"});

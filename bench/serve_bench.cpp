@@ -19,6 +19,7 @@
 // Baseline, in the same process: rendering the first level's image alone on
 // the already prepared scene (no reload, no HTTP, no PNG), so the ratio shows
 // what an edit costs beyond the pixels. Target: first image <= 100 ms.
+#include "bench_timing.h"
 #include "render/embree_mesh_cache.h"
 #include "render/render_scene.h"
 #include "render/renderer.h"
@@ -43,21 +44,16 @@
 namespace {
 
 using namespace limner;
-using Clock = std::chrono::steady_clock;
+using bench::Clock;
+using bench::median;
 using OrderedJson = nlohmann::ordered_json;
 
-double milliseconds_since(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
+double milliseconds_since(Clock::time_point start) { return 1e3 * bench::seconds_since(start); }
 
 struct Latency {
   std::vector<double> first, full;
 };
 
-double median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  return values[values.size() / 2];
-}
 double maximum(const std::vector<double>& values) { return *std::max_element(values.begin(), values.end()); }
 
 // One edit as the page makes it; returns false (and prints) on an HTTP failure.

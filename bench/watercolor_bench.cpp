@@ -12,6 +12,7 @@
 //    Target: watercolor ≤ 3× phong.
 // 4. A 128×128 preview of the demo once prepared (1 spp, and the demo's own
 //    16 spp). Target: ≤ 20 ms.
+#include "bench_timing.h"
 #include "geometry/curvature.h"
 #include "geometry/direction_field.h"
 #include "look/surface_preparation.h"
@@ -33,22 +34,8 @@
 namespace {
 
 using namespace limner;
-using Clock = std::chrono::steady_clock;
-
-double seconds(const std::function<void()>& work) {
-  const auto start = Clock::now();
-  work();
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-// Median of `runs` timings of `work`, after `warmups` untimed runs.
-double median_seconds(int runs, const std::function<void()>& work, int warmups = 1) {
-  for (int i = 0; i < warmups; ++i) work();
-  std::vector<double> times;
-  for (int i = 0; i < runs; ++i) times.push_back(seconds(work));
-  std::sort(times.begin(), times.end());
-  return times[times.size() / 2];
-}
+using bench::median_seconds;
+using bench::seconds;
 
 // The demo style's texture keys (what its preparation builds).
 std::vector<LicTextureKey> texture_keys(const WatercolorLook& look) {

@@ -8,12 +8,14 @@ thread_local std::filesystem::path active_folder;
 
 }  // namespace
 
-bool path_inside_folder(const std::filesystem::path& file, const std::filesystem::path& folder) {
-  namespace fs = std::filesystem;
+std::filesystem::path canonical_path(const std::filesystem::path& path) {
   std::error_code error;
-  fs::path resolved = fs::weakly_canonical(fs::absolute(file), error);
-  if (error) resolved = fs::absolute(file).lexically_normal();
-  const fs::path inside = resolved.lexically_relative(folder);
+  std::filesystem::path resolved = std::filesystem::weakly_canonical(std::filesystem::absolute(path), error);
+  return error ? std::filesystem::absolute(path).lexically_normal() : resolved;
+}
+
+bool path_inside_folder(const std::filesystem::path& file, const std::filesystem::path& folder) {
+  const std::filesystem::path inside = canonical_path(file).lexically_relative(folder);
   return !inside.empty() && *inside.begin() != ".." && inside != ".";
 }
 

@@ -10,6 +10,10 @@
 
 namespace limner {
 
+// `path` made absolute with "..", "." and symbolic links resolved as far as
+// it exists (lexically normalised when that fails).
+std::filesystem::path canonical_path(const std::filesystem::path& path);
+
 // `file` (made absolute, "..", and symbolic links resolved as far as they
 // exist) lies inside `folder`, which is itself canonical.
 bool path_inside_folder(const std::filesystem::path& file, const std::filesystem::path& folder);

@@ -146,11 +146,7 @@ SourceLocation JsonDocument::locate(const JsonPointer& pointer) const {
   }
 }
 
-void JsonDocument::confine_files_to(const std::filesystem::path& folder) {
-  std::error_code error;
-  confined_to_ = std::filesystem::weakly_canonical(std::filesystem::absolute(folder), error);
-  if (error) confined_to_ = std::filesystem::absolute(folder).lexically_normal();
-}
+void JsonDocument::confine_files_to(const std::filesystem::path& folder) { confined_to_ = canonical_path(folder); }
 
 std::filesystem::path JsonDocument::resolve_file(const std::string& path, const SourceLocation& where) const {
   namespace fs = std::filesystem;

@@ -1,6 +1,7 @@
 #include "serve/preview_session.h"
 
 #include "core/color.h"
+#include "core/file_confinement.h"
 #include "io/atomic_file.h"
 #include "look/watercolor_parameters.h"
 #include "io/image_writer.h"
@@ -41,12 +42,6 @@ std::string read_text(const fs::path& file) {
   return contents.str();
 }
 
-fs::path canonical_folder(const fs::path& folder) {
-  std::error_code error;
-  fs::path result = fs::weakly_canonical(fs::absolute(folder), error);
-  return error ? fs::absolute(folder).lexically_normal() : result;
-}
-
 // A document the page shows with the keys in their file order: the text is
 // parsed once more into an order-keeping JSON value.
 std::string pretty(const OrderedJson& document) { return document.dump(2) + "\n"; }
@@ -77,23 +72,25 @@ OrderedJson with_explicit_watercolor_layers(OrderedJson document) {
   return document;
 }
 
-bool inside_folder(const fs::path& path, const fs::path& folder) {
-  const fs::path relative = path.lexically_relative(folder);
-  return !relative.empty() && *relative.begin() != ".." && relative != ".";
-}
-
 }  // namespace
 
 PreviewSource preview_source_for_file(const fs::path& file) {
   PreviewSource source;
   const std::shared_ptr<JsonDocument> document = read_scene_document(file);
   const bool json = file.extension() == ".json";
-  // A JSON scene keeps its own text (and key order); a glTF or mesh file is
-  // saved as the limner scene that imports it.
-  source.document_text = pretty(with_explicit_watercolor_layers(
-      json ? OrderedJson::parse(read_text(file)) : OrderedJson::parse(document->root().dump())));
+  // A JSON scene keeps its own text (so errors point into the file, and an
+  // unedited Save writes it back as it was) unless its layers had to be
+  // written out; a glTF or mesh file is saved as the limner scene that imports it.
+  if (json) {
+    const std::string text = read_text(file);
+    const OrderedJson original = OrderedJson::parse(text);
+    const OrderedJson editable = with_explicit_watercolor_layers(original);
+    source.document_text = editable == original ? text : pretty(editable);
+  } else {
+    source.document_text = pretty(with_explicit_watercolor_layers(OrderedJson::parse(document->root().dump())));
+  }
   source.label = file.filename().string();
-  source.folder = canonical_folder(fs::absolute(file).parent_path());
+  source.folder = canonical_path(fs::absolute(file).parent_path());
   source.save_name = json ? file.filename().string() : file.stem().string() + ".json";
   return source;
 }
@@ -102,7 +99,7 @@ PreviewSource preview_source_for_demo(const fs::path& folder) {
   PreviewSource source;
   source.document_text = pretty(with_explicit_watercolor_layers(OrderedJson::parse(demo_scene_json())));
   source.label = "builtin:demo";
-  source.folder = canonical_folder(folder);
+  source.folder = canonical_path(folder);
   source.save_name = "demo.json";
   return source;
 }
@@ -115,22 +112,21 @@ struct PreviewSession::Snapshot {
   std::unique_ptr<RenderScene> render_scene;
   uint32_t sample_frame = 0;
   std::vector<PreviewLevel> levels;
-  OrderedJson views = OrderedJson::array();
   std::map<std::string, AovChannel> aovs;
   size_t layer_views = 0;
-  nlohmann::json schema;
+  OrderedJson description;  // what describe() returns, made once per generation
 };
 
 PreviewSession::PreviewSession(PreviewSource source, PreviewSessionOptions options)
     : label_(std::move(source.label)),
-      folder_(canonical_folder(source.folder)),
+      folder_(canonical_path(source.folder)),
       save_name_(std::move(source.save_name)),
       options_(options) {
   // A folder of our own (mkdtemp: fresh, mode 0700), not a predictable name another user could prepare.
   std::string scratch = (fs::temp_directory_path() / "limner-serve-XXXXXX").string();
   if (!::mkdtemp(scratch.data())) throw_render_error("cannot make a temporary folder in " + fs::temp_directory_path().string());
   scratch_ = scratch;
-  snapshot_ = make_snapshot(source.document_text, 1);
+  snapshot_ = make_snapshot(source.document_text, label_, 1);
   generation_ = 1;
 }
 
@@ -140,11 +136,12 @@ PreviewSession::~PreviewSession() {
 }
 
 std::shared_ptr<PreviewSession::Snapshot> PreviewSession::make_snapshot(const std::string& text,
+                                                                        const std::string& label,
                                                                         uint64_t generation) const {
   auto snapshot = std::make_shared<Snapshot>();
   snapshot->generation = generation;
   snapshot->text = text;
-  snapshot->base = JsonDocument::parse_text(text, label_, folder_);
+  snapshot->base = JsonDocument::parse_text(text, label, folder_);
   snapshot->base->confine_files_to(folder_);
   // Exactly what `limner render` does for a still: the animation's first frame.
   const Animation animation = read_scene_animation(*snapshot->base);
@@ -155,7 +152,8 @@ std::shared_ptr<PreviewSession::Snapshot> PreviewSession::make_snapshot(const st
   const RenderSettings& settings = snapshot->scene->render;
   snapshot->levels = preview_levels(settings.width, settings.height, settings.spp, options_.max_preview_size);
 
-  snapshot->views.push_back({{"id", "color"}, {"label", "Colour (the render)"}});
+  OrderedJson views = OrderedJson::array();
+  views.push_back({{"id", "color"}, {"label", "Colour (the render)"}});
   std::vector<std::vector<std::string>> layer_names;
   for (const Look* look : snapshot->render_scene->looks()) layer_names.push_back(look->layer_names());
   size_t layer_count = 0;
@@ -166,7 +164,7 @@ std::shared_ptr<PreviewSession::Snapshot> PreviewSession::make_snapshot(const st
     for (size_t l = 0; l < layer_names.size(); ++l)
       if (k < layer_names[l].size())
         what += (what.empty() ? "" : " | ") + snapshot->render_scene->looks()[l]->name() + ": " + layer_names[l][k];
-    snapshot->views.push_back({{"id", "layer:" + std::to_string(k)}, {"label", label + " — " + what}});
+    views.push_back({{"id", "layer:" + std::to_string(k)}, {"label", label + " — " + what}});
   }
   snapshot->layer_views = layer_count;
   std::vector<AovChannel> channels = builtin_aov_channels();
@@ -175,9 +173,9 @@ std::shared_ptr<PreviewSession::Snapshot> PreviewSession::make_snapshot(const st
   for (const AovChannel& channel : channels) {
     if (snapshot->aovs.count(channel.name)) continue;
     snapshot->aovs.emplace(channel.name, channel);
-    snapshot->views.push_back({{"id", "aov:" + channel.name}, {"label", "AOV " + channel.name}});
+    views.push_back({{"id", "aov:" + channel.name}, {"label", "AOV " + channel.name}});
   }
-  snapshot->schema = build_parameter_schema(snapshot->base);
+  snapshot->description = describe_snapshot(*snapshot, OrderedJson::parse(text), std::move(views));
   return snapshot;
 }
 
@@ -192,7 +190,7 @@ OrderedJson PreviewSession::update(const OrderedJson& document) {
   // Loaded outside the lock: a slow load (new geometry) must not block previews of the current scene.
   std::shared_ptr<Snapshot> next;
   try {
-    next = make_snapshot(pretty(with_explicit_watercolor_layers(document)), 0);
+    next = make_snapshot(pretty(with_explicit_watercolor_layers(document)), label_ + " (as edited)", 0);
   } catch (const nlohmann::json::exception& error) {
     // A reader that met a value of an unexpected type before checking it.
     throw_input_error(request_part("document"), std::string("the scene has a value of the wrong type: ") + error.what());
@@ -207,12 +205,11 @@ OrderedJson PreviewSession::update(const OrderedJson& document) {
   return describe();
 }
 
-OrderedJson PreviewSession::describe() const {
-  const std::shared_ptr<const Snapshot> snapshot = current();
-  const SceneDesc& scene = *snapshot->scene;
+OrderedJson PreviewSession::describe_snapshot(const Snapshot& snapshot, OrderedJson document, OrderedJson views) const {
+  const SceneDesc& scene = *snapshot.scene;
   OrderedJson result;
-  result["generation"] = snapshot->generation;
-  result["document"] = OrderedJson::parse(snapshot->text);
+  result["generation"] = 0;  // set by describe(); first, as the page reads it
+  result["document"] = std::move(document);
   result["source"] = label_;
   result["save_path"] = save_name_;
 
@@ -222,7 +219,7 @@ OrderedJson PreviewSession::describe() const {
     const Mat4f& world = *camera.camera_to_world;
     position = world.block<3, 1>(0, 3);
     up = world.block<3, 1>(0, 1).normalized();
-    const float distance = std::max(1e-3f, 2.0f * snapshot->render_scene->scene_scale());
+    const float distance = std::max(1e-3f, 2.0f * snapshot.render_scene->scene_scale());
     look_at = position - world.block<3, 1>(0, 2).normalized() * distance;
   }
   result["camera"] = {{"type", camera.type == CameraType::Orthographic ? "orthographic" : "perspective"},
@@ -233,11 +230,11 @@ OrderedJson PreviewSession::describe() const {
                       {"ortho_height", shortest(camera.ortho_height)}};
   result["render_size"] = {{"width", scene.render.width}, {"height", scene.render.height}, {"spp", scene.render.spp}};
   OrderedJson levels = OrderedJson::array();
-  for (const PreviewLevel& level : snapshot->levels)
+  for (const PreviewLevel& level : snapshot.levels)
     levels.push_back({{"width", level.width}, {"height", level.height}, {"spp", level.spp}});
   result["levels"] = levels;
-  result["views"] = snapshot->views;
-  result["schema"] = OrderedJson::parse(snapshot->schema.dump());
+  result["views"] = std::move(views);
+  result["schema"] = OrderedJson::parse(build_parameter_schema(snapshot.base).dump());
 
   PaintLibrary library;
   if (scene.paints) library.add_scene_paints(*scene.paints);
@@ -252,6 +249,13 @@ OrderedJson PreviewSession::describe() const {
                       {"builtin", find_builtin_paint(name) != nullptr}});
   }
   result["paints"] = paints;
+  return result;
+}
+
+OrderedJson PreviewSession::describe() const {
+  const std::shared_ptr<const Snapshot> snapshot = current();
+  OrderedJson result = snapshot->description;
+  result["generation"] = snapshot->generation;
   return result;
 }
 
@@ -337,7 +341,7 @@ SaveResult PreviewSession::save(const std::string& path, bool overwrite) {
   std::error_code error;
   const fs::path target = fs::weakly_canonical(folder_ / fs::path(path), error);
   if (error) throw SaveRefused(Reason::Forbidden, "cannot resolve '" + path + "': " + error.message());
-  if (!inside_folder(target, folder_))
+  if (!path_inside_folder(target, folder_))
     throw SaveRefused(Reason::Forbidden, "'" + path + "' is outside the scene's folder " + folder_.string());
   // The scene's own folder only: its relative paths (meshes, imports, brushes) stay right.
   if (target.parent_path() != folder_)

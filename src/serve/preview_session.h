@@ -97,7 +97,10 @@ class PreviewSession {
 
  private:
   struct Snapshot;
-  std::shared_ptr<Snapshot> make_snapshot(const std::string& text, uint64_t generation) const;
+  // `label` names the text in error locations.
+  std::shared_ptr<Snapshot> make_snapshot(const std::string& text, const std::string& label, uint64_t generation) const;
+  nlohmann::ordered_json describe_snapshot(const Snapshot& snapshot, nlohmann::ordered_json document,
+                                           nlohmann::ordered_json views) const;
   std::shared_ptr<const Snapshot> current() const;
 
   std::string label_;

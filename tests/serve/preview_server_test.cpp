@@ -114,6 +114,45 @@ class PreviewServerTest : public ::testing::Test {
     return OrderedJson::parse(result->body, nullptr, false);
   }
 
+  // Sends text on a fresh connection in one write and returns what the server
+  // answers. One write keeps the whole request in the server's first read, so
+  // refusing it early cannot reset the connection under a request still being
+  // sent. With half_close the sending side is closed after the write (httplib
+  // then answers nothing, seeing the client gone) and everything up to the
+  // server's close is returned; without, the first whole response is.
+  static bool holds_one_response(const std::string& answer) {
+    const size_t head_end = answer.find("\r\n\r\n");
+    if (head_end == std::string::npos) return false;
+    const size_t length_at = answer.find("Content-Length: ");
+    if (length_at == std::string::npos || length_at > head_end) return true;
+    return answer.size() >= head_end + 4 + std::stoul(answer.substr(length_at + 16));
+  }
+
+  std::string exchange_raw(const std::string& text, bool half_close) const {
+    const int socket_fd = ::socket(AF_INET, SOCK_STREAM, 0);
+    EXPECT_GE(socket_fd, 0);
+    if (socket_fd < 0) return {};
+    const timeval timeout{10, 0};
+    ::setsockopt(socket_fd, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_port = htons(uint16_t(port_));
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    std::string answer;
+    if (::connect(socket_fd, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0) {
+      (void)!::send(socket_fd, text.data(), text.size(), MSG_NOSIGNAL);
+      if (half_close) ::shutdown(socket_fd, SHUT_WR);
+      char buffer[4096];
+      for (ssize_t received; (half_close || !holds_one_response(answer)) &&
+                             (received = ::recv(socket_fd, buffer, sizeof buffer, 0)) > 0;)
+        answer.append(buffer, size_t(received));
+    } else {
+      ADD_FAILURE() << "cannot connect to port " << port_;
+    }
+    ::close(socket_fd);
+    return answer;
+  }
+
   httplib::Result post(const std::string& path, const std::string& body, const char* type = "application/json") {
     return client_->Post(path.c_str(), body, type);
   }
@@ -271,18 +310,18 @@ TEST_F(PreviewServerTest, DeepNestingAndUnboundedBodiesAreRefused) {
   OrderedJson edited = document();
   edited["styles"]["watercolor"]["look"] = 5;
   EXPECT_EQ(post_scene(edited, 400)["error"].is_string(), true);
-  // Chunked bodies have no length to check against the limit.
-  httplib::Headers headers;
-  const httplib::Result chunked = client_->Post(
-      "/api/scene", headers,
-      [](size_t offset, httplib::DataSink& sink) {
-        if (offset == 0) sink.write("{\"document\": {}}", 16);
-        sink.done();
-        return true;
-      },
-      "application/json");
-  ASSERT_TRUE(chunked);
-  EXPECT_EQ(chunked->status, 411);
+  // Chunked bodies have no length to check against the limit. (httplib's own
+  // client sends the chunks after the headers, in writes the server's early
+  // answer can race with, so the request goes out whole on a raw socket.)
+  const std::string chunked = exchange_raw(
+      "POST /api/scene HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\n"
+      "Transfer-Encoding: chunked\r\n\r\n10\r\n{\"document\": {}}\r\n0\r\n\r\n",
+      /*half_close=*/false);
+  EXPECT_EQ(chunked.rfind("HTTP/1.1 411 ", 0), 0u) << chunked;
+  const std::string unbounded = exchange_raw(
+      "POST /api/scene HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\n\r\n{\"document\": {}}",
+      /*half_close=*/false);
+  EXPECT_EQ(unbounded.rfind("HTTP/1.1 411 ", 0), 0u) << unbounded;
   EXPECT_EQ(get_json("/api/scene")["generation"], 1);
 }
 
@@ -455,21 +494,7 @@ TEST_F(PreviewServerTest, GarbageOnTheSocketDoesNotBringItDown) {
       std::string("GET / HTTP/1.1\r\nHost: 127.0.0.1\r\nX: ") + std::string(70000, 'a') + "\r\n\r\n",
       std::string("\0\1\2\3\xff\xfe", 6),
   };
-  for (const std::string& text : garbage) {
-    const int socket_fd = ::socket(AF_INET, SOCK_STREAM, 0);
-    ASSERT_GE(socket_fd, 0);
-    sockaddr_in address{};
-    address.sin_family = AF_INET;
-    address.sin_port = htons(uint16_t(port_));
-    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    ASSERT_EQ(::connect(socket_fd, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
-    (void)!::send(socket_fd, text.data(), text.size(), MSG_NOSIGNAL);
-    ::shutdown(socket_fd, SHUT_WR);
-    char buffer[256];
-    while (::recv(socket_fd, buffer, sizeof buffer, 0) > 0) {
-    }
-    ::close(socket_fd);
-  }
+  for (const std::string& text : garbage) exchange_raw(text, /*half_close=*/true);
   const OrderedJson scene = get_json("/api/scene");
   EXPECT_EQ(scene["generation"], 1);
 }

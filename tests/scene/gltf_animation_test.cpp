@@ -5,55 +5,25 @@
 #include "scene/gltf_animation.h"
 #include "scene/importer.h"
 #include "scene/scene_loader.h"
+#include "support/gltf_builder.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstring>
 #include <fstream>
 
 namespace limner {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr int kFloat = 5126;
+using testing::GltfBuilder;
 
-std::string base64(const std::vector<unsigned char>& bytes) {
-  static const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (size_t i = 0; i < bytes.size(); i += 3) {
-    const uint32_t b0 = bytes[i], b1 = i + 1 < bytes.size() ? bytes[i + 1] : 0, b2 = i + 2 < bytes.size() ? bytes[i + 2] : 0;
-    const uint32_t triple = (b0 << 16) | (b1 << 8) | b2;
-    out += alphabet[(triple >> 18) & 63];
-    out += alphabet[(triple >> 12) & 63];
-    out += i + 1 < bytes.size() ? alphabet[(triple >> 6) & 63] : '=';
-    out += i + 2 < bytes.size() ? alphabet[triple & 63] : '=';
-  }
-  return out;
+// Writes the builder's file into this process's scratch folder.
+fs::path write_in_scratch(const GltfBuilder& builder, const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("limner_gltf_animation_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return builder.write_gltf(dir / name);
 }
-
-struct Builder {
-  std::vector<unsigned char> bin;
-  Json doc = {{"asset", {{"version", "2.0"}}}};
-  int floats(const std::vector<float>& values, const std::string& type) {
-    const size_t offset = bin.size();
-    bin.resize(offset + values.size() * 4);
-    std::memcpy(bin.data() + offset, values.data(), values.size() * 4);
-    doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", values.size() * 4}});
-    const size_t components = type == "SCALAR" ? 1 : type == "VEC3" ? 3 : 4;
-    doc["accessors"].push_back({{"bufferView", int(doc["bufferViews"].size()) - 1}, {"componentType", kFloat},
-                                {"count", values.size() / components}, {"type", type}});
-    return int(doc["accessors"].size()) - 1;
-  }
-  fs::path write(const std::string& name) {
-    doc["buffers"] = Json::array({{{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + base64(bin)}}});
-    const fs::path dir = fs::temp_directory_path() / ("limner_gltf_animation_" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-    const fs::path file = dir / name;
-    std::ofstream(file) << doc.dump(1);
-    return file;
-  }
-};
 
 const double kS = std::sqrt(0.5);
 
@@ -62,24 +32,24 @@ const double kS = std::sqrt(0.5);
 // tangents; CUBICSPLINE translation from 0 back to 0 with out-tangent (1,0,0).
 // Node 2: a camera with a LINEAR translation z 5 → 10 over 2 s.
 fs::path write_animated_file() {
-  Builder b;
-  const int positions = b.floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
+  GltfBuilder b;
+  const int positions = b.add_floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
   b.doc["meshes"] = Json::array({{{"name", "tri"}, {"primitives", Json::array({{{"attributes", {{"POSITION", positions}}}}})}}});
   b.doc["cameras"] = Json::array({{{"type", "perspective"}, {"perspective", {{"yfov", 0.8}, {"znear", 0.1}}}}});
   b.doc["nodes"] = Json::array({{{"name", "mover"}, {"mesh", 0}}, {{"name", "spinner"}, {"mesh", 0}},
                                 {{"name", "eye"}, {"camera", 0}, {"translation", {0, 0, 5}}}});
   b.doc["scenes"] = Json::array({{{"nodes", {0, 1, 2}}}});
   b.doc["scene"] = 0;
-  const int one_second = b.floats({0, 1}, "SCALAR");
-  const int half = b.floats({0, 0.5f}, "SCALAR");
-  const int two_seconds = b.floats({0, 2}, "SCALAR");
-  const int moves = b.floats({0, 0, 0, 2, 0, 0}, "VEC3");
-  const int grows = b.floats({1, 1, 1, 3, 3, 3}, "VEC3");
+  const int one_second = b.add_floats({0, 1}, "SCALAR");
+  const int half = b.add_floats({0, 0.5f}, "SCALAR");
+  const int two_seconds = b.add_floats({0, 2}, "SCALAR");
+  const int moves = b.add_floats({0, 0, 0, 2, 0, 0}, "VEC3");
+  const int grows = b.add_floats({1, 1, 1, 3, 3, 3}, "VEC3");
   const float s = float(kS);
   // CUBICSPLINE triplets per key: in-tangent, value, out-tangent.
-  const int turns = b.floats({0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, /**/ 0, 0, 0, 0, 0, s, 0, s, 0, 0, 0, 0}, "VEC4");
-  const int nudges = b.floats({0, 0, 0, 0, 0, 0, 1, 0, 0, /**/ 0, 0, 0, 0, 0, 0, 0, 0, 0}, "VEC3");
-  const int backs = b.floats({0, 0, 5, 0, 0, 10}, "VEC3");
+  const int turns = b.add_floats({0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, /**/ 0, 0, 0, 0, 0, s, 0, s, 0, 0, 0, 0}, "VEC4");
+  const int nudges = b.add_floats({0, 0, 0, 0, 0, 0, 1, 0, 0, /**/ 0, 0, 0, 0, 0, 0, 0, 0, 0}, "VEC3");
+  const int backs = b.add_floats({0, 0, 5, 0, 0, 10}, "VEC3");
   b.doc["animations"] = Json::array({{{"name", "action"},
       {"samplers", Json::array({{{"input", one_second}, {"output", moves}, {"interpolation", "LINEAR"}},
                                 {{"input", half}, {"output", grows}, {"interpolation", "STEP"}},
@@ -91,7 +61,7 @@ fs::path write_animated_file() {
                                 {{"sampler", 2}, {"target", {{"node", 1}, {"path", "rotation"}}}},
                                 {{"sampler", 3}, {"target", {{"node", 1}, {"path", "translation"}}}},
                                 {{"sampler", 4}, {"target", {{"node", 2}, {"path", "translation"}}}}})}}});
-  return b.write("animated.gltf");
+  return write_in_scratch(b, "animated.gltf");
 }
 
 SceneDesc scene_at(const fs::path& file, double frame) {

@@ -2,12 +2,12 @@
 // value is worked out by hand from the glTF 2.0 specification (T·R·S node
 // matrices, column-major `matrix`, cameras and lights looking down −Z).
 #include "scene/importer.h"
+#include "support/gltf_builder.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
-#include <cstring>
 #include <fstream>
 #include <numbers>
 
@@ -16,7 +16,8 @@ namespace {
 
 using nlohmann::json;
 
-constexpr int kUnsignedByte = 5121, kUnsignedShort = 5123, kUnsignedInt = 5125, kFloat = 5126;
+using testing::GltfBuilder;
+using testing::kGltfFloat, testing::kGltfUnsignedByte, testing::kGltfUnsignedInt, testing::kGltfUnsignedShort;
 const double kHalfSqrt2 = std::sqrt(0.5);
 
 std::filesystem::path test_directory() {
@@ -27,101 +28,6 @@ std::filesystem::path test_directory() {
   std::filesystem::create_directories(dir);
   return dir;
 }
-
-std::string base64(const std::vector<unsigned char>& bytes) {
-  static const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (size_t i = 0; i < bytes.size(); i += 3) {
-    const uint32_t b0 = bytes[i], b1 = i + 1 < bytes.size() ? bytes[i + 1] : 0, b2 = i + 2 < bytes.size() ? bytes[i + 2] : 0;
-    const uint32_t triple = (b0 << 16) | (b1 << 8) | b2;
-    out += alphabet[(triple >> 18) & 63];
-    out += alphabet[(triple >> 12) & 63];
-    out += i + 1 < bytes.size() ? alphabet[(triple >> 6) & 63] : '=';
-    out += i + 2 < bytes.size() ? alphabet[triple & 63] : '=';
-  }
-  return out;
-}
-
-// Collects binary data, buffer views and accessors and writes .gltf / .glb files.
-struct GltfBuilder {
-  std::vector<unsigned char> bin;
-  json doc = {{"asset", {{"version", "2.0"}}}};
-
-  int add_view(const void* data, size_t bytes, size_t stride = 0) {
-    while (bin.size() % 4) bin.push_back(0);
-    const size_t offset = bin.size();
-    bin.resize(offset + bytes);
-    std::memcpy(bin.data() + offset, data, bytes);
-    json view = {{"buffer", 0}, {"byteOffset", offset}, {"byteLength", bytes}};
-    if (stride) view["byteStride"] = stride;
-    doc["bufferViews"].push_back(view);
-    return int(doc["bufferViews"].size()) - 1;
-  }
-  int add_accessor(int view, size_t byte_offset, int component_type, size_t count, const std::string& type,
-                   bool normalized = false) {
-    json accessor = {{"bufferView", view}, {"byteOffset", byte_offset}, {"componentType", component_type},
-                     {"count", count}, {"type", type}};
-    if (normalized) accessor["normalized"] = true;
-    doc["accessors"].push_back(accessor);
-    return int(doc["accessors"].size()) - 1;
-  }
-  int add_vec3(const std::vector<float>& values) {
-    return add_accessor(add_view(values.data(), values.size() * 4), 0, kFloat, values.size() / 3, "VEC3");
-  }
-  template <typename T>
-  int add_indices(const std::vector<T>& values, int component_type) {
-    return add_accessor(add_view(values.data(), values.size() * sizeof(T)), 0, component_type, values.size(),
-                        "SCALAR");
-  }
-  // A mesh of one primitive; returns the mesh index.
-  int add_mesh(const std::string& name, json primitive) {
-    doc["meshes"].push_back({{"name", name}, {"primitives", json::array({primitive})}});
-    return int(doc["meshes"].size()) - 1;
-  }
-  int add_node(json node) {
-    doc["nodes"].push_back(node);
-    return int(doc["nodes"].size()) - 1;
-  }
-  void set_scene(std::vector<int> roots) { doc["scenes"] = json::array({{{"nodes", roots}}}); doc["scene"] = 0; }
-
-  std::filesystem::path write_gltf(const std::filesystem::path& file) {
-    json out = doc;
-    if (!bin.empty())
-      out["buffers"] = json::array(
-          {{{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + base64(bin)}}});
-    std::ofstream(file) << out.dump(1);
-    return file;
-  }
-  std::filesystem::path write_gltf_with_bin(const std::filesystem::path& file, const std::string& bin_name) {
-    json out = doc;
-    out["buffers"] = json::array({{{"byteLength", bin.size()}, {"uri", bin_name}}});
-    std::ofstream(file) << out.dump(1);
-    std::ofstream(file.parent_path() / bin_name, std::ios::binary)
-        .write(reinterpret_cast<const char*>(bin.data()), std::streamsize(bin.size()));
-    return file;
-  }
-  // GLB container (glTF 2.0 §4.4): 12-byte header, JSON chunk, BIN chunk.
-  std::filesystem::path write_glb(const std::filesystem::path& file) {
-    json out = doc;
-    out["buffers"] = json::array({{{"byteLength", bin.size()}}});
-    std::string text = out.dump();
-    while (text.size() % 4) text += ' ';
-    std::vector<unsigned char> payload = bin;
-    while (payload.size() % 4) payload.push_back(0);
-    std::ofstream stream(file, std::ios::binary);
-    auto put32 = [&](uint32_t v) { stream.write(reinterpret_cast<const char*>(&v), 4); };
-    put32(0x46546C67);  // "glTF"
-    put32(2);
-    put32(uint32_t(12 + 8 + text.size() + 8 + payload.size()));
-    put32(uint32_t(text.size()));
-    put32(0x4E4F534A);  // "JSON"
-    stream.write(text.data(), std::streamsize(text.size()));
-    put32(uint32_t(payload.size()));
-    put32(0x004E4942);  // "BIN\0"
-    stream.write(reinterpret_cast<const char*>(payload.data()), std::streamsize(payload.size()));
-    return file;
-  }
-};
 
 void expect_near(const Vec3f& actual, const Vec3f& expected, float tolerance = 1e-5f) {
   EXPECT_TRUE((actual - expected).norm() < tolerance) << "actual (" << actual.transpose() << "), expected ("
@@ -333,13 +239,13 @@ TEST(GltfImport, IndicesOfEveryComponentType) {
   // Quad (0,0,0) (1,0,0) (1,1,0) (0,1,0) as two counter-clockwise triangles.
   const std::vector<float> quad = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0};
   const std::vector<int> expected = {0, 1, 2, 0, 2, 3};
-  for (int type : {kUnsignedByte, kUnsignedShort, kUnsignedInt}) {
+  for (int type : {kGltfUnsignedByte, kGltfUnsignedShort, kGltfUnsignedInt}) {
     GltfBuilder gltf;
     const int positions = gltf.add_vec3(quad);
     int indices = -1;
-    if (type == kUnsignedByte) indices = gltf.add_indices(std::vector<uint8_t>(expected.begin(), expected.end()), type);
-    if (type == kUnsignedShort) indices = gltf.add_indices(std::vector<uint16_t>(expected.begin(), expected.end()), type);
-    if (type == kUnsignedInt) indices = gltf.add_indices(std::vector<uint32_t>(expected.begin(), expected.end()), type);
+    if (type == kGltfUnsignedByte) indices = gltf.add_indices(std::vector<uint8_t>(expected.begin(), expected.end()), type);
+    if (type == kGltfUnsignedShort) indices = gltf.add_indices(std::vector<uint16_t>(expected.begin(), expected.end()), type);
+    if (type == kGltfUnsignedInt) indices = gltf.add_indices(std::vector<uint32_t>(expected.begin(), expected.end()), type);
     const int mesh = gltf.add_mesh("quad", {{"attributes", {{"POSITION", positions}}}, {"indices", indices}});
     gltf.set_scene({gltf.add_node({{"mesh", mesh}})});
     const ImportedScene scene =
@@ -383,10 +289,10 @@ TEST(GltfImport, InterleavedAttributesAndNormalizedTexcoords) {
   // Interleaved position + normal (stride 24 bytes); the normals are deliberately not unit length.
   const std::vector<float> interleaved = {0, 0, 0, 0, 0, 2, 1, 0, 0, 0, 0, 2, 0, 1, 0, 0, 0, 2};
   const int view = gltf.add_view(interleaved.data(), interleaved.size() * 4, 24);
-  const int positions = gltf.add_accessor(view, 0, kFloat, 3, "VEC3");
-  const int normals = gltf.add_accessor(view, 12, kFloat, 3, "VEC3");
+  const int positions = gltf.add_accessor(view, 0, kGltfFloat, 3, "VEC3");
+  const int normals = gltf.add_accessor(view, 12, kGltfFloat, 3, "VEC3");
   const std::vector<uint16_t> uv = {0, 0, 65535, 0, 0, 32768};
-  const int uvs = gltf.add_accessor(gltf.add_view(uv.data(), uv.size() * 2), 0, kUnsignedShort, 3, "VEC2", true);
+  const int uvs = gltf.add_accessor(gltf.add_view(uv.data(), uv.size() * 2), 0, kGltfUnsignedShort, 3, "VEC2", true);
   const int mesh =
       gltf.add_mesh("tri", {{"attributes", {{"POSITION", positions}, {"NORMAL", normals}, {"TEXCOORD_0", uvs}}}});
   gltf.set_scene({gltf.add_node({{"mesh", mesh}})});
@@ -412,7 +318,7 @@ TEST(GltfImport, SparseAccessorReplacesListedElements) {
   const int value_view = gltf.add_view(replacement.data(), replacement.size() * 4);
   gltf.doc["accessors"][positions]["sparse"] = {
       {"count", 1},
-      {"indices", {{"bufferView", index_view}, {"componentType", kUnsignedByte}}},
+      {"indices", {{"bufferView", index_view}, {"componentType", kGltfUnsignedByte}}},
       {"values", {{"bufferView", value_view}}}};
   gltf.set_scene({gltf.add_node({{"mesh", gltf.add_mesh("tri", {{"attributes", {{"POSITION", positions}}}})}})});
   const ImportedScene scene = import_gltf(gltf.write_gltf(dir / "sparse.gltf"), SourceLocation{});
@@ -484,7 +390,7 @@ TEST(GltfImport, MalformedFilesAreBadInputNamingTheFile) {
   // An index past the last vertex.
   GltfBuilder bad_index;
   const int tri = bad_index.add_vec3({1, 0, 0, 0, 1, 0, 0, 0, 1});
-  const int indices = bad_index.add_indices(std::vector<uint16_t>{0, 1, 3}, kUnsignedShort);
+  const int indices = bad_index.add_indices(std::vector<uint16_t>{0, 1, 3}, kGltfUnsignedShort);
   bad_index.set_scene({bad_index.add_node(
       {{"mesh", bad_index.add_mesh("tri", {{"attributes", {{"POSITION", tri}}}, {"indices", indices}})}})});
   expect_bad_input_naming(bad_index.write_gltf(dir / "bad_index.gltf"), "vertex 3");

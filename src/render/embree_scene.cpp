@@ -2,32 +2,49 @@
 
 #include "core/error.h"
 
+#include <atomic>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace limner {
+
+namespace {
+
+// Embree calls the error function on the thread whose call failed. Devices
+// are told apart by serial number: a later device at a freed one's address
+// must not inherit its errors.
+struct PendingError {
+  uint64_t device_serial;
+  std::string message;
+};
+std::atomic<uint64_t> next_device_serial{1};
+thread_local std::vector<PendingError> pending_errors;
+
+}  // namespace
 
 // Embree calls this from C code, so it must not throw: the message is kept
 // and check() raises it on our side.
 void EmbreeDevice::on_error(void* device, RTCError code, const char* message) {
   if (code == RTC_ERROR_NONE) return;
-  auto* self = static_cast<EmbreeDevice*>(device);
-  std::lock_guard lock(self->error_mutex_);
-  if (self->error_.empty())
-    self->error_ = "Embree error " + std::to_string(int(code)) + ": " + (message ? message : "");
+  const auto* self = static_cast<const EmbreeDevice*>(device);
+  for (const PendingError& pending : pending_errors)
+    if (pending.device_serial == self->serial_) return;  // the first error is the one to report
+  pending_errors.push_back({self->serial_, "Embree error " + std::to_string(int(code)) + ": " + (message ? message : "")});
 }
 
 void EmbreeDevice::check() const {
-  std::lock_guard lock(error_mutex_);
-  if (!error_.empty()) {
-    const std::string message = error_;
-    error_.clear();
+  for (auto pending = pending_errors.begin(); pending != pending_errors.end(); ++pending) {
+    if (pending->device_serial != serial_) continue;
+    const std::string message = std::move(pending->message);
+    pending_errors.erase(pending);
     throw_render_error(message);
   }
 }
 
-EmbreeDevice::EmbreeDevice() {
+EmbreeDevice::EmbreeDevice() : serial_(next_device_serial++) {
   device_ = rtcNewDevice(nullptr);
   if (!device_) throw_render_error("cannot create an Embree device (error " + std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
   rtcSetDeviceErrorFunction(device_, on_error, this);

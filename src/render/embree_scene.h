@@ -8,6 +8,7 @@
 
 #include <embree3/rtcore.h>
 
+#include <cstdint>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -22,14 +23,16 @@ class EmbreeDevice {
   EmbreeDevice(const EmbreeDevice&) = delete;
   EmbreeDevice& operator=(const EmbreeDevice&) = delete;
   RTCDevice get() const { return device_; }
-  // Throws a RenderFailure for the first error Embree reported since the last check.
+  // Throws a RenderFailure for the first error Embree reported to this thread
+  // since its last check. Errors are kept per thread, as Embree's own
+  // rtcGetDeviceError keeps them, so a render on one thread never raises the
+  // error of a build on another that shares the device.
   void check() const;
 
  private:
   static void on_error(void* device, RTCError code, const char* message);
+  uint64_t serial_;
   RTCDevice device_ = nullptr;
-  mutable std::mutex error_mutex_;
-  mutable std::string error_;
 };
 
 // The process's Embree device: Embree wants one per application, and making

@@ -7,8 +7,10 @@ namespace limner {
 
 namespace {
 
+// The mesh is held weakly: its BVH lives as long as the mesh does, and no
+// longer. An expired entry's address may belong to a new mesh already.
 struct Entry {
-  std::shared_ptr<const TriangleMesh> mesh;
+  std::weak_ptr<const TriangleMesh> mesh;
   std::shared_ptr<const EmbreeMeshScene> bvh;
 };
 
@@ -29,12 +31,11 @@ std::shared_ptr<const EmbreeMeshScene> cached_embree_mesh(const std::shared_ptr<
   Cache& c = cache();
   const std::lock_guard<std::mutex> lock(c.mutex);
   const auto found = c.entries.find(mesh.get());
-  if (found != c.entries.end()) {
+  if (found != c.entries.end() && !found->second.mesh.expired()) {
     ++c.stats.reuses;
     return found->second.bvh;
   }
-  for (auto it = c.entries.begin(); it != c.entries.end();)
-    it = it->second.mesh.use_count() == 1 ? c.entries.erase(it) : std::next(it);
+  std::erase_if(c.entries, [](const auto& entry) { return entry.second.mesh.expired(); });
   auto bvh = std::make_shared<const EmbreeMeshScene>(shared_embree_device(), *mesh);
   c.entries.emplace(mesh.get(), Entry{mesh, bvh});
   ++c.stats.builds;

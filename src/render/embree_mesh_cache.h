@@ -3,9 +3,9 @@
 // server, every frame of a rigid animation) instances the BVHs already built
 // instead of building them again (about half a second for the demo teapot).
 //
-// Keyed by the mesh's address; an entry holds the mesh, so that address
-// cannot be freed and reused while the entry exists. Entries whose mesh
-// nobody else holds any more are dropped whenever a new one is built.
+// Keyed by the mesh's address. An entry holds the mesh weakly, so the cache
+// never keeps a mesh alive (the subdivision cache decides how long those
+// live); entries whose mesh is gone are dropped whenever a new one is built.
 #pragma once
 
 #include "geometry/triangle_mesh.h"

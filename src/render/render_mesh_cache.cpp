@@ -16,7 +16,8 @@ struct Subdivision {
   std::shared_ptr<const TriangleMesh> control;
   int level = 0;
   tbb::collaborative_once_flag once;
-  std::shared_ptr<const TriangleMesh> mesh;
+  std::shared_ptr<const TriangleMesh> mesh;  // set once, under the cache's mutex
+  uint64_t last_use = 0;
 };
 
 struct Counts {
@@ -32,6 +33,27 @@ struct Cache {
   std::mutex mutex;
   std::map<Key, std::shared_ptr<Subdivision>> entries;
   std::map<Key, Counts> counts;
+  uint64_t clock = 0;
+
+  // Control meshes held only by this cache belong to scenes that are gone.
+  // Of the subdivisions no scene traces now, the most recently used are kept
+  // for the next render; the mesh, and with it its BVH, goes with the others.
+  void evict(const Subdivision* keep) {
+    for (auto it = entries.begin(); it != entries.end();)
+      it = it->second->control.use_count() == 1 ? entries.erase(it) : std::next(it);
+    for (;;) {
+      size_t idle = 0;
+      auto oldest = entries.end();
+      for (auto it = entries.begin(); it != entries.end(); ++it) {
+        const Subdivision& entry = *it->second;
+        if (!entry.mesh || entry.mesh.use_count() > 1) continue;  // being made, or traced now
+        ++idle;
+        if (&entry != keep && (oldest == entries.end() || entry.last_use < oldest->second->last_use)) oldest = it;
+      }
+      if (idle <= kRenderMeshCacheCapacity || oldest == entries.end()) return;
+      entries.erase(oldest);
+    }
+  }
 };
 
 Cache& cache() {
@@ -57,24 +79,26 @@ std::shared_ptr<const TriangleMesh> subdivided_render_mesh(const std::shared_ptr
     if (level == 0) return control;
     auto found = c.entries.find(key);
     if (found == c.entries.end()) {
-      // Control meshes held only by this cache belong to scenes that are gone.
-      for (auto it = c.entries.begin(); it != c.entries.end();)
-        it = it->second->control.use_count() == 1 ? c.entries.erase(it) : std::next(it);
       auto made = std::make_shared<Subdivision>();
       made->control = control;
       made->level = level;
       found = c.entries.emplace(key, std::move(made)).first;
     }
     entry = found->second;
+    entry->last_use = ++c.clock;
   }
   // Outside the lock, so different meshes subdivide in parallel; callers of
   // one key join the same work (collaborative_call_once runs it in isolation).
   tbb::collaborative_call_once(entry->once, [&] {
-    entry->mesh = std::make_shared<const TriangleMesh>(loop_subdivide(*entry->control, entry->level, where));
+    auto mesh = std::make_shared<const TriangleMesh>(loop_subdivide(*entry->control, entry->level, where));
     std::lock_guard lock(c.mutex);
+    entry->mesh = std::move(mesh);
     ++c.counts[key].subdivisions;
   });
-  return entry->mesh;
+  std::shared_ptr<const TriangleMesh> mesh = entry->mesh;  // held before evicting, so never the one evicted
+  std::lock_guard lock(c.mutex);
+  c.evict(entry.get());
+  return mesh;
 }
 
 std::vector<RenderMeshCacheEntry> render_mesh_cache_stats() {

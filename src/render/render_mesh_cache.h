@@ -5,19 +5,24 @@
 //
 // Keyed by the control mesh's address and the level. An entry holds the
 // control mesh, so that address cannot be freed and reused while the entry
-// exists; entries whose control mesh nobody else holds any more are dropped
-// whenever a new one is added.
+// exists. Entries whose control mesh nobody else holds any more are dropped;
+// of the subdivisions no scene holds now (idle), the kRenderMeshCacheCapacity
+// most recently used are kept, so trying many levels of one mesh does not
+// keep them all.
 #pragma once
 
 #include "core/error.h"
 #include "geometry/triangle_mesh.h"
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
 
 namespace limner {
+
+inline constexpr size_t kRenderMeshCacheCapacity = 8;  // idle subdivisions kept
 
 // `control` subdivided `level` times (loop_subdivide), from the cache or made
 // now; level 0 returns `control` itself. Thread-safe: concurrent callers for

@@ -1,9 +1,10 @@
 // The process-wide subdivision cache: one subdivision per (mesh, level) however
-// many scenes are built, the same vertices as subdividing directly, and no
-// stale entry once a mesh is gone.
+// many scenes are built, the same vertices as subdividing directly, no stale
+// entry once a mesh is gone, and only the most recent idle subdivisions kept.
 #include "render/render_mesh_cache.h"
 
 #include "geometry/loop_subdivision.h"
+#include "render/embree_mesh_cache.h"
 #include "render/render_scene.h"
 #include "scene/builtin_meshes.h"
 
@@ -71,6 +72,55 @@ TEST(RenderMeshCache, MeshesNobodyHoldsAreDropped) {
   EXPECT_FALSE(gone.expired());  // the cache still holds it…
   subdivided_render_mesh(std::make_shared<const TriangleMesh>(make_cube(3.0f)), 1);
   EXPECT_TRUE(gone.expired());   // …until the next entry is added
+}
+
+TEST(RenderMeshCache, OnlyTheMostRecentIdleSubdivisionsAreKept) {
+  // Control meshes that stay alive (like the built-ins), each subdivided once
+  // and let go: an artist trying one level after another.
+  clear_render_mesh_cache();
+  std::vector<std::shared_ptr<const TriangleMesh>> controls;
+  std::vector<std::weak_ptr<const TriangleMesh>> subdivided;
+  const size_t tried = kRenderMeshCacheCapacity + 3;
+  for (size_t i = 0; i < tried; ++i) {
+    controls.push_back(std::make_shared<const TriangleMesh>(make_cube(1.0f + float(i))));
+    subdivided.push_back(subdivided_render_mesh(controls.back(), 1));
+  }
+  // The capacity's worth of idle ones are kept besides the one asked for last.
+  for (size_t i = 0; i < tried; ++i)
+    EXPECT_EQ(subdivided[i].expired(), i + kRenderMeshCacheCapacity + 1 < tried) << i;
+  // Asked again, a dropped one is made again and a kept one is not.
+  const auto oldest = subdivided_render_mesh(controls[0], 1);
+  const auto newest = subdivided_render_mesh(controls[tried - 1], 1);
+  EXPECT_EQ(entry_for(controls[0].get(), 1)->subdivisions, 2u);
+  EXPECT_EQ(entry_for(controls[tried - 1].get(), 1)->subdivisions, 1u);
+  EXPECT_EQ(newest.get(), subdivided[tried - 1].lock().get());
+}
+
+TEST(RenderMeshCache, SubdivisionsAScenesTracesAreNeverDropped) {
+  clear_render_mesh_cache();
+  const auto held_control = std::make_shared<const TriangleMesh>(make_cube(0.5f));
+  const auto held = subdivided_render_mesh(held_control, 2);
+  std::vector<std::shared_ptr<const TriangleMesh>> controls;
+  for (size_t i = 0; i < 2 * kRenderMeshCacheCapacity; ++i) {
+    controls.push_back(std::make_shared<const TriangleMesh>(make_cube(1.0f + float(i))));
+    subdivided_render_mesh(controls.back(), 1);
+  }
+  EXPECT_EQ(subdivided_render_mesh(held_control, 2).get(), held.get());
+  EXPECT_EQ(entry_for(held_control.get(), 2)->subdivisions, 1u);
+}
+
+TEST(RenderMeshCache, ADroppedSubdivisionTakesItsBvhWithIt) {
+  clear_render_mesh_cache();
+  clear_embree_mesh_cache();
+  std::vector<std::shared_ptr<const TriangleMesh>> controls;
+  std::weak_ptr<const EmbreeMeshScene> first_bvh;
+  for (size_t i = 0; i < kRenderMeshCacheCapacity + 2; ++i) {
+    controls.push_back(std::make_shared<const TriangleMesh>(make_cube(1.0f + float(i))));
+    const auto bvh = cached_embree_mesh(subdivided_render_mesh(controls.back(), 1));
+    if (i == 0) first_bvh = bvh;
+  }
+  EXPECT_TRUE(first_bvh.expired());
+  EXPECT_LE(embree_mesh_cache_stats().meshes, kRenderMeshCacheCapacity + 1);
 }
 
 }  // namespace

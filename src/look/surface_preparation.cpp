@@ -2,6 +2,7 @@
 // 2001, §4) and its process-wide cache; see surface_preparation.h.
 #include "look/surface_preparation.h"
 
+#include "core/idle_eviction.h"
 #include "core/random.h"
 
 #include <oneapi/tbb/collaborative_call_once.h>
@@ -193,8 +194,11 @@ class SurfaceCache {
       slot->last_use = ++clock_;
     }
     tbb::collaborative_call_once(slot->once, [&] {
+      std::shared_ptr<const PreparedSurface> made;
       tbb::this_task_arena::isolate(
-          [&] { slot->surface = std::make_shared<const PreparedSurface>(control, level, orientation, where); });
+          [&] { made = std::make_shared<const PreparedSurface>(control, level, orientation, where); });
+      std::lock_guard<std::mutex> lock(mutex_);  // eviction reads slot->surface under the lock
+      slot->surface = std::move(made);
     });
     std::lock_guard<std::mutex> lock(mutex_);
     evict_beyond_capacity(slot.get());
@@ -214,21 +218,8 @@ class SurfaceCache {
   }
 
  private:
-  // Surfaces a look still holds are never dropped (they would only be made
-  // again on the next render); of the others the most recent are kept.
   void evict_beyond_capacity(const SurfaceSlot* keep) {
-    for (;;) {
-      size_t unused_count = 0;
-      auto oldest = slots_.end();
-      for (auto it = slots_.begin(); it != slots_.end(); ++it) {
-        const SurfaceSlot& slot = *it->second;
-        if (!slot.surface || slot.surface.use_count() > 1) continue;  // being made, or in use
-        ++unused_count;
-        if (&slot != keep && (oldest == slots_.end() || slot.last_use < oldest->second->last_use)) oldest = it;
-      }
-      if (unused_count <= kSurfaceCacheCapacity || oldest == slots_.end()) return;
-      slots_.erase(oldest);
-    }
+    drop_least_recent_idle(slots_, kSurfaceCacheCapacity, keep, [](const SurfaceSlot& slot) -> const auto& { return slot.surface; });
   }
 
   std::mutex mutex_;

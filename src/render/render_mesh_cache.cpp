@@ -1,5 +1,6 @@
 #include "render/render_mesh_cache.h"
 
+#include "core/idle_eviction.h"
 #include "geometry/loop_subdivision.h"
 
 #include <oneapi/tbb/collaborative_call_once.h>
@@ -41,18 +42,8 @@ struct Cache {
   void evict(const Subdivision* keep) {
     for (auto it = entries.begin(); it != entries.end();)
       it = it->second->control.use_count() == 1 ? entries.erase(it) : std::next(it);
-    for (;;) {
-      size_t idle = 0;
-      auto oldest = entries.end();
-      for (auto it = entries.begin(); it != entries.end(); ++it) {
-        const Subdivision& entry = *it->second;
-        if (!entry.mesh || entry.mesh.use_count() > 1) continue;  // being made, or traced now
-        ++idle;
-        if (&entry != keep && (oldest == entries.end() || entry.last_use < oldest->second->last_use)) oldest = it;
-      }
-      if (idle <= kRenderMeshCacheCapacity || oldest == entries.end()) return;
-      entries.erase(oldest);
-    }
+    drop_least_recent_idle(entries, kRenderMeshCacheCapacity, keep,
+                           [](const Subdivision& entry) -> const auto& { return entry.mesh; });
   }
 };
 

@@ -25,7 +25,10 @@ std::string describe(const Json& value) {
   return text;
 }
 
-std::string format_number(double number) {
+// The shortest text that reads back to the number in its own type, so a
+// float limit reads as written in the code (0.01f as 0.01, not 0.009999999776482582).
+template <typename Number>
+std::string format_number(Number number) {
   std::array<char, 32> buffer{};
   const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), number);
   return std::string(buffer.data(), result.ptr);

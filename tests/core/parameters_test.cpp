@@ -101,6 +101,9 @@ TEST(Parameters, GetNumberAndFloat) {
   EXPECT_EQ(range.message(), "half must be between 0 and 1, got 2.5");
   const Error at_most = error_from([&] { params.get_float("half", 0.0f, -std::numeric_limits<float>::infinity(), 2.0f); });
   EXPECT_EQ(at_most.message(), "half must be at most 2, got 2.5");
+  // A float limit reads as written, not as its double expansion (0.009999999776482582).
+  const Error float_limits = error_from([&] { params.get_float("half", 0.0f, 0.01f, 0.1f); });
+  EXPECT_EQ(float_limits.message(), "half must be between 0.01 and 0.1, got 2.5");
   // 1e300 is a double but no float.
   const Error huge = error_from([&] { params.get_float("huge", 0.0f); });
   expect_at(huge, 7, 3);

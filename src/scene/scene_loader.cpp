@@ -1,5 +1,7 @@
 #include "scene/scene_loader.h"
 
+#include "core/parameter_recorder.h"
+
 #include "core/file_confinement.h"
 
 #include "scene/animation.h"
@@ -272,18 +274,22 @@ void read_styles(const Parameters& root, SceneDesc& scene) {
 
 }  // namespace
 
+Json default_lights_json() {
+  return Json::parse(R"([
+    {"type": "directional", "name": "default key", "direction": [0.45, -0.75, -0.5], "color": [1, 0.95, 0.88]},
+    {"type": "ambient", "name": "default ambient", "color": [0.8, 0.85, 1], "intensity": 0.2}
+  ])");
+}
+
 std::vector<LightDesc> default_lights() {
-  LightDesc key;
-  key.type = LightType::Directional;
-  key.name = "default key";
-  key.direction = Vec3f(0.45f, -0.75f, -0.5f).normalized();
-  key.color = Rgb(1.0f, 0.95f, 0.88f);
-  LightDesc ambient;
-  ambient.type = LightType::Ambient;
-  ambient.name = "default ambient";
-  ambient.color = Rgb(0.8f, 0.85f, 1.0f);
-  ambient.intensity = 0.2f;
-  return {key, ambient};
+  // Read from their JSON, so a scene that writes them out gets exactly these;
+  // not recorded, as they are no key of the scene being read.
+  ParameterRecorder not_the_scene;
+  const ScopedParameterRecording not_recorded(not_the_scene);
+  const auto document = JsonDocument::from_json(Json{{"lights", default_lights_json()}}, "default lights");
+  std::vector<LightDesc> lights;
+  for (const Parameters& light : Parameters(document, JsonPointer()).child_array("lights")) lights.push_back(read_light(light));
+  return lights;
 }
 
 CameraDesc frame_objects(const std::vector<ObjectDesc>& objects, float fov_degrees, float aspect) {

@@ -42,5 +42,7 @@ const char* demo_scene_json();
 CameraDesc frame_objects(const std::vector<ObjectDesc>& objects, float fov_degrees, float aspect);
 // The lights used when a scene has none: a warm key light from the upper left and a soft ambient.
 std::vector<LightDesc> default_lights();
+// The same lights as a scene's "lights" array.
+Json default_lights_json();
 
 }  // namespace limner

@@ -5,9 +5,11 @@
 
 #include <httplib.h>
 
+#include <sys/socket.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 
 namespace limner {
@@ -18,7 +20,9 @@ using OrderedJson = nlohmann::ordered_json;
 
 void send_json(httplib::Response& response, int status, const OrderedJson& body) {
   response.status = status;
-  response.set_content(body.dump(), "application/json");
+  // A message may quote a request's bytes (a path, a query value), which need
+  // not be UTF-8: those are replaced rather than failing the answer.
+  response.set_content(body.dump(-1, ' ', false, OrderedJson::error_handler_t::replace), "application/json");
   response.set_header("Cache-Control", "no-store");
 }
 
@@ -30,6 +34,9 @@ void send_error(httplib::Response& response, int status, const std::string& mess
 }
 
 std::string location_text(const SourceLocation& where) {
+  // An edited document exists only as the server's own printout of it, so its
+  // lines and columns would point into text the user never saw: the path alone.
+  if (where.file.ends_with(kEditedDocumentSuffix) && !where.path.empty()) return where.file + " (" + where.path + ")";
   std::string text = where.str();
   if (!where.path.empty()) text += (text.empty() ? "" : " ") + std::string("(") + where.path + ")";
   return text;
@@ -66,8 +73,12 @@ bool parse_body(const httplib::Request& request, httplib::Response& response, Or
   }
   try {
     body = OrderedJson::parse(request.body);
+    (void)body.dump();  // JSON text is UTF-8 (RFC 8259 §8.1); the parser lets other bytes through in strings
   } catch (const nlohmann::json::parse_error& error) {
     send_error(response, 400, std::string("the request body is not valid JSON: ") + error.what());
+    return false;
+  } catch (const nlohmann::json::type_error& error) {
+    send_error(response, 400, std::string("the request body is not valid UTF-8: ") + error.what());
     return false;
   }
   if (!body.is_object()) {
@@ -102,6 +113,20 @@ bool query_number(const httplib::Request& request, httplib::Response& response, 
   return true;
 }
 
+// A media type's name is case-insensitive (RFC 9110 §8.3.1).
+bool is_json_media_type(std::string type) {
+  std::transform(type.begin(), type.end(), type.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return type.rfind("application/json", 0) == 0 && (type.size() == 16 || type[16] == ';' || type[16] == ' ');
+}
+
+// httplib's default sets SO_REUSEPORT, with which a second server on the same
+// port binds without error and the kernel splits the connections between
+// them. SO_REUSEADDR alone still lets a restart bind at once.
+void exclusive_port_socket_options(int socket) {
+  const int yes = 1;
+  ::setsockopt(socket, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+}
+
 bool is_loopback(const std::string& host) {
   return host == "localhost" || host == "::1" || host.rfind("127.", 0) == 0;
 }
@@ -128,6 +153,7 @@ PreviewServer::PreviewServer(PreviewSession& session, PreviewServerOptions optio
   server_->set_write_timeout(10, 0);
   server_->set_keep_alive_timeout(3);
   server_->new_task_queue = [] { return new httplib::ThreadPool(32); };
+  server_->set_socket_options(exclusive_port_socket_options);
   add_routes();
 }
 
@@ -157,7 +183,12 @@ void PreviewServer::add_routes() {
       send_error(response, 403, "this server answers only requests addressed to " + options_.host);
       return httplib::Server::HandlerResponse::Handled;
     }
-    if (request.method == "POST" && request.get_header_value("Content-Type").rfind("application/json", 0) != 0) {
+    if (request.method != "GET" && request.method != "HEAD" && request.method != "POST") {
+      response.set_header("Allow", "GET, HEAD, POST");
+      send_error(response, 405, request.method + " is not allowed here; the API uses GET and POST");
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    if (request.method == "POST" && !is_json_media_type(request.get_header_value("Content-Type"))) {
       send_error(response, 415, "POST bodies must be sent as Content-Type: application/json");
       return httplib::Server::HandlerResponse::Handled;
     }
@@ -190,6 +221,8 @@ void PreviewServer::add_routes() {
       const OrderedJson description = session_.update(body["document"]);
       log("limner: edit accepted, generation " + std::to_string(description["generation"].get<uint64_t>()));
       send_json(response, 200, description);
+    } catch (const StalePreview& stale) {
+      send_error(response, 409, "a newer edit took effect while this one loaded; it was dropped");
     } catch (const Error& error) {
       if (error.kind() != ErrorKind::BadInput) throw;
       log("limner: edit refused: " + error.formatted());
@@ -202,8 +235,10 @@ void PreviewServer::add_routes() {
     if (!query_number(request, response, "generation", generation) || !query_number(request, response, "level", level))
       return;
     const std::string view = request.has_param("view") ? request.get_param_value("view") : "color";
+    if (level > (1u << 20))
+      return send_error(response, 400, "level " + request.get_param_value("level") + " does not exist", "level");
     try {
-      const PreviewImage image = session_.render(generation, int(std::min<uint64_t>(level, 1u << 20)), view);
+      const PreviewImage image = session_.render(generation, int(level), view);
       response.set_content(image.png, "image/png");
       response.set_header("Cache-Control", "no-store");
       response.set_header("X-Limner-Generation", std::to_string(image.generation));
@@ -225,6 +260,8 @@ void PreviewServer::add_routes() {
     if (body.contains("overwrite") && !body["overwrite"].is_boolean())
       return send_error(response, 400, "\"overwrite\" must be true or false");
     const bool overwrite = body.value("overwrite", false);
+    if (body["path"].get<std::string>().empty())
+      return send_error(response, 400, "\"path\" is empty: give a file name ending in .json");
     try {
       const SaveResult saved = session_.save(body["path"].get<std::string>(), overwrite);
       log("limner: saved " + saved.path + (saved.backup.empty() ? "" : " (backup " + saved.backup + ")"));

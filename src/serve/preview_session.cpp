@@ -62,10 +62,28 @@ SourceLocation request_part(const std::string& part) {
   return where;
 }
 
-// A watercolor style without `layers` paints two built-in layers that the
-// page could not edit; written out, they render the same.
-OrderedJson with_explicit_watercolor_layers(OrderedJson document) {
-  if (!document.is_object() || !document.contains("styles") || !document["styles"].is_object()) return document;
+// What the renderer uses when a scene does not say, written out so the page
+// can edit it; the pixels stay the same (tested):
+// - a watercolor style without `layers` paints two built-in layers;
+// - a scene without lights (and no imported file that could bring its own)
+//   is lit by the default lights;
+// - an object without a style is shaded by phong with its defaults: it gets a
+//   phong style, whose look the page can switch.
+OrderedJson with_editable_defaults(OrderedJson document) {
+  if (!document.is_object()) return document;
+  if (!document.contains("lights") && !document.contains("import"))
+    document["lights"] = OrderedJson::parse(default_lights_json().dump());
+  if (document.contains("objects") && document["objects"].is_array() &&
+      (!document.contains("styles") || document["styles"].is_object())) {
+    std::string name = "default";
+    for (int n = 2; document.contains("styles") && document["styles"].contains(name); ++n) name = "default " + std::to_string(n);
+    for (OrderedJson& object : document["objects"]) {
+      if (!object.is_object() || object.contains("style")) continue;
+      object["style"] = name;
+      if (!document.contains("styles") || !document["styles"].contains(name)) document["styles"][name] = {{"look", "phong"}};
+    }
+  }
+  if (!document.contains("styles") || !document["styles"].is_object()) return document;
   for (auto& [name, style] : document["styles"].items())
     if (style.is_object() && style.contains("look") && style["look"] == "watercolor" && !style.contains("layers"))
       style["layers"] = OrderedJson::parse(default_watercolor_layers_json().dump());
@@ -84,10 +102,16 @@ PreviewSource preview_source_for_file(const fs::path& file) {
   if (json) {
     const std::string text = read_text(file);
     const OrderedJson original = OrderedJson::parse(text);
-    const OrderedJson editable = with_explicit_watercolor_layers(original);
+    const OrderedJson editable = with_editable_defaults(original);
     source.document_text = editable == original ? text : pretty(editable);
   } else {
-    source.document_text = pretty(with_explicit_watercolor_layers(OrderedJson::parse(document->root().dump())));
+    // The file by its name, relative to the folder the scene is saved in, so
+    // the saved scene still finds it on another machine or a farm.
+    OrderedJson scene = OrderedJson::parse(document->root().dump());
+    const std::string name = file.filename().string();
+    if (scene.contains("import")) scene["import"] = name;
+    if (scene.contains("objects")) scene["objects"][0]["mesh"] = name;
+    source.document_text = pretty(with_editable_defaults(scene));
   }
   source.label = file.filename().string();
   source.folder = canonical_path(fs::absolute(file).parent_path());
@@ -97,7 +121,7 @@ PreviewSource preview_source_for_file(const fs::path& file) {
 
 PreviewSource preview_source_for_demo(const fs::path& folder) {
   PreviewSource source;
-  source.document_text = pretty(with_explicit_watercolor_layers(OrderedJson::parse(demo_scene_json())));
+  source.document_text = pretty(with_editable_defaults(OrderedJson::parse(demo_scene_json())));
   source.label = "builtin:demo";
   source.folder = canonical_path(folder);
   source.save_name = "demo.json";
@@ -187,16 +211,19 @@ std::shared_ptr<const PreviewSession::Snapshot> PreviewSession::current() const 
 OrderedJson PreviewSession::update(const OrderedJson& document) {
   if (!document.is_object())
     throw_input_error(request_part("request"), "\"document\" must be a JSON object (a limner scene)");
+  const uint64_t edit = ++edits_;
   // Loaded outside the lock: a slow load (new geometry) must not block previews of the current scene.
   std::shared_ptr<Snapshot> next;
   try {
-    next = make_snapshot(pretty(with_explicit_watercolor_layers(document)), label_ + " (as edited)", 0);
+    next = make_snapshot(pretty(with_editable_defaults(document)), label_ + std::string(kEditedDocumentSuffix), 0);
   } catch (const nlohmann::json::exception& error) {
     // A reader that met a value of an unexpected type before checking it.
     throw_input_error(request_part("document"), std::string("the scene has a value of the wrong type: ") + error.what());
   }
   {
     const std::lock_guard<std::mutex> lock(state_mutex_);
+    if (edit < newest_edit_applied_) throw StalePreview();  // a newer edit loaded first
+    newest_edit_applied_ = edit;
     next->generation = generation_.load() + 1;
     snapshot_ = next;
     cache_.clear();
@@ -261,6 +288,10 @@ OrderedJson PreviewSession::describe() const {
 
 PreviewImage PreviewSession::render(uint64_t generation, int level, const std::string& view) {
   const std::shared_ptr<const Snapshot> snapshot = current();
+  if (generation > snapshot->generation)
+    throw_input_error(request_part("generation"), "generation " + std::to_string(generation) +
+                                                      " does not exist; the current one is " +
+                                                      std::to_string(snapshot->generation));
   if (snapshot->generation != generation) throw StalePreview();
   if (level < 0 || size_t(level) >= snapshot->levels.size())
     throw_input_error(request_part("level"), "level must be between 0 and " +

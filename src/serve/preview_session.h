@@ -18,6 +18,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace limner {
 
@@ -27,6 +28,9 @@ struct PreviewSessionOptions {
 };
 
 // Where the scene came from and where Save may write.
+// Error locations in an edited document name the source with this after it.
+inline constexpr std::string_view kEditedDocumentSuffix = " (as edited)";
+
 struct PreviewSource {
   std::string document_text;     // the scene JSON, keys in the order to keep
   std::string label;             // "teapot.json" or "builtin:demo", for errors and the page
@@ -74,6 +78,8 @@ class PreviewSession {
   // Replaces the scene by `document` (an object) if it loads; returns the new
   // description. On error throws limner::Error and the current scene stays.
   // A render still running for the old generation stops at its next tile.
+  // Edits take effect in the order they arrived: one that finishes loading
+  // after a newer edit took effect is dropped (throws StalePreview).
   nlohmann::ordered_json update(const nlohmann::ordered_json& document);
 
   // What the page needs: generation, document, camera, levels, views, schema, paints (see docs/serve.md).
@@ -81,9 +87,9 @@ class PreviewSession {
   uint64_t generation() const { return generation_.load(); }
 
   // Level `level` of `generation`, as `view` ("color", "layer:K" or "aov:NAME").
-  // Throws StalePreview when the generation is not current, or when a newer
+  // Throws StalePreview when the generation is an older one, or when a newer
   // edit or a newer render request stopped it (the page asks one at a time);
-  // BadInput for a level or view that does not exist.
+  // BadInput for a generation, level or view that does not exist.
   PreviewImage render(uint64_t generation, int level, const std::string& view);
 
   // Writes the current document to `path`: a .json file name in the scene's
@@ -114,6 +120,8 @@ class PreviewSession {
   std::atomic<uint64_t> generation_{0};
   std::atomic<bool> stopped_{false};
   std::atomic<uint64_t> requests_{0};  // preview renders asked for; the newest wins
+  std::atomic<uint64_t> edits_{0};     // updates asked for, numbered in arrival order
+  uint64_t newest_edit_applied_ = 0;   // guarded by state_mutex_
   std::mutex render_mutex_;  // one render at a time: it already uses every core
   std::mutex save_mutex_;
   struct CachedImage {

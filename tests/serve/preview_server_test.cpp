@@ -293,7 +293,7 @@ TEST_F(PreviewServerTest, BadRequestBodiesGet400Or415) {
     const OrderedJson answer = OrderedJson::parse(result->body, nullptr, false);
     EXPECT_TRUE(answer.is_object() && answer["error"].is_string()) << result->body;
   }
-  for (const char* body : {"{\"path\": 3}", "{\"path\": \"a.json\", \"overwrite\": \"yes\"}", "nope"}) {
+  for (const char* body : {"{\"path\": 3}", "{\"path\": \"a.json\", \"overwrite\": \"yes\"}", "nope", "{\"path\": \"\"}"}) {
     const httplib::Result result = post("/api/save", body);
     ASSERT_TRUE(result);
     EXPECT_EQ(result->status, 400) << body;
@@ -330,11 +330,96 @@ TEST_F(PreviewServerTest, BadPreviewQueriesGet400) {
                            "/api/preview?generation=1&level=-1", "/api/preview?generation=1&level=9",
                            "/api/preview?generation=1&level=0&view=bogus", "/api/preview?generation=1&level=0&view=layer:7",
                            "/api/preview?generation=1&level=0&view=aov:nothing",
-                           "/api/preview?generation=99999999999999999999999&level=0"}) {
+                           "/api/preview?generation=99999999999999999999999&level=0",
+                           "/api/preview?generation=2&level=0",  // not made yet
+                           "/api/preview?generation=1&level=18446744073709551615",
+                           "/api/preview?generation=1&level=0&view=%FF", "/api/preview?generation=1&level=%FF"}) {
     const httplib::Result result = client_->Get(path);
     ASSERT_TRUE(result) << path;
     EXPECT_EQ(result->status, 400) << path << " → " << result->body;
+    EXPECT_TRUE(OrderedJson::parse(result->body, nullptr, false).is_object()) << result->body;
   }
+  // The answer names what was asked for, not a number it was clamped to.
+  const httplib::Result huge = client_->Get("/api/preview?generation=1&level=18446744073709551615");
+  ASSERT_TRUE(huge);
+  EXPECT_NE(huge->body.find("18446744073709551615"), std::string::npos) << huge->body;
+}
+
+TEST_F(PreviewServerTest, BytesThatAreNotUtf8GetAnswersNotACrash) {
+  // A page on any site can make the browser ask for such a path.
+  for (const std::string& path : {"/%FF", "/api/%C0%AF", "/x?y=%FF"}) {
+    const httplib::Result result = client_->Get(path.c_str());
+    ASSERT_TRUE(result) << path;
+    EXPECT_EQ(result->status, 404) << path;
+    EXPECT_TRUE(OrderedJson::parse(result->body, nullptr, false)["error"].is_string()) << result->body;
+  }
+  for (const char* target : {"/api/scene", "/api/save"}) {
+    const httplib::Result result = post(target, "{\"document\": \"\xff\", \"path\": \"\xc3(\"}");
+    ASSERT_TRUE(result) << target;
+    EXPECT_EQ(result->status, 400) << target << " → " << result->body;
+    EXPECT_NE(result->body.find("UTF-8"), std::string::npos) << result->body;
+  }
+  EXPECT_EQ(get_json("/api/scene")["generation"], 1);
+}
+
+TEST_F(PreviewServerTest, OnlyGetAndPostAreAllowedAndMediaTypesIgnoreCase) {
+  for (const char* method : {"PUT", "DELETE", "PATCH", "OPTIONS"}) {
+    const std::string answer = exchange_raw(std::string(method) + " /api/scene HTTP/1.1\r\nHost: 127.0.0.1\r\n"
+                                            "Content-Length: 0\r\n\r\n", /*half_close=*/false);
+    EXPECT_EQ(answer.rfind("HTTP/1.1 405 ", 0), 0u) << method << ": " << answer;
+    EXPECT_NE(answer.find("Allow: GET, HEAD, POST"), std::string::npos) << answer;
+  }
+  const httplib::Result result = post("/api/scene", OrderedJson{{"document", document()}}.dump(), "Application/JSON; charset=UTF-8");
+  ASSERT_TRUE(result);
+  EXPECT_EQ(result->status, 200) << result->body;
+  EXPECT_EQ(post("/api/scene", "{}", "application/jsonx")->status, 415);
+}
+
+TEST_F(PreviewServerTest, ASecondServerCannotTakeTheSamePort) {
+  // With SO_REUSEPORT both would listen and the kernel would split the
+  // connections between two scenes.
+  PreviewSession other_session(preview_source_for_file(scene_file_));
+  PreviewServerOptions options;
+  options.port = port_;
+  PreviewServer other(other_session, options);
+  try {
+    other.bind();
+    ADD_FAILURE() << "a second server bound port " << port_;
+  } catch (const Error& error) {
+    EXPECT_EQ(error.kind(), ErrorKind::BadInput);
+    EXPECT_NE(error.message().find("in use"), std::string::npos) << error.message();
+  }
+}
+
+TEST_F(PreviewServerTest, AnEditThatLoadsAfterANewerOneIsDropped) {
+  // A new subdivision level loads for a second or more; a paint edit sent
+  // just after it loads at once and takes effect first.
+  OrderedJson slow = document();
+  slow["objects"][0]["subdivision"] = 3;
+  OrderedJson quick = document();
+  quick["styles"]["watercolor"]["layers"][0]["paint"] = "hansa_yellow";
+  auto slow_answer = std::async(std::launch::async, [&] {
+    httplib::Client client("127.0.0.1", port_);
+    client.set_read_timeout(60, 0);
+    return client.Post("/api/scene", OrderedJson{{"document", slow}}.dump(), "application/json");
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  const OrderedJson quick_answer = post_scene(quick);
+  const httplib::Result late = slow_answer.get();
+  ASSERT_TRUE(late);
+  EXPECT_EQ(late->status, 409) << late->body;
+  const OrderedJson now = get_json("/api/scene");
+  EXPECT_EQ(now["generation"], quick_answer["generation"]);
+  EXPECT_EQ(now["document"]["objects"][0]["subdivision"], 1);
+  EXPECT_EQ(now["document"]["styles"]["watercolor"]["layers"][0]["paint"], "hansa_yellow");
+}
+
+TEST_F(PreviewServerTest, ErrorsInAnEditedSceneNameTheKeyNotLinesOfAPrintout) {
+  OrderedJson edited = document();
+  edited["render"]["spp"] = 0;
+  const OrderedJson answer = post_scene(edited, 400);
+  const std::string location = answer["location"].get<std::string>();
+  EXPECT_EQ(location, "scene.json (as edited) (render.spp)");
 }
 
 TEST(PreviewServerLimits, OversizedBodiesAreRefused) {
@@ -401,8 +486,7 @@ TEST_F(PreviewServerTest, SaveRefusesPathsOutsideTheFolder) {
   std::ofstream(folder_ / "mesh.obj") << "v 0 0 0\n";
   fs::create_symlink(folder_ / "mesh.obj", folder_ / "alias.json");
   for (const std::string& path : {std::string("../escape.json"), std::string("sub/../../escape.json"), absolute,
-                                  std::string("link/x.json"), std::string("notes.txt"), std::string(""),
-                                  std::string("sub"), std::string("missing/x.json"), std::string("sub/x.json"),
+                                  std::string("link/x.json"), std::string("notes.txt"), std::string("sub"), std::string("missing/x.json"), std::string("sub/x.json"),
                                   std::string("dangling.json"), std::string("alias.json")}) {
     const httplib::Result result = post("/api/save", OrderedJson{{"path", path}, {"overwrite", true}}.dump());
     ASSERT_TRUE(result) << path;
@@ -548,6 +632,43 @@ TEST_F(PreviewServerTest, TheSavedSceneRendersToThePreviewsPixels) {
   ASSERT_EQ(from_cli.height, from_preview.height);
   ASSERT_EQ(from_cli.channels, from_preview.channels);
   EXPECT_TRUE(from_cli.values == from_preview.values);
+}
+
+// A mesh file served on its own: its lights and its look are written out so
+// the page can edit them, its path stays relative, and the saved scene renders
+// exactly what `limner render` makes of the mesh file itself.
+TEST(PreviewSession, AMeshFileBecomesAnEditableSceneThatRendersTheSame) {
+  const fs::path folder = make_scratch_folder("mesh-file");
+  std::ofstream(folder / "pyramid.obj") << "v -1 0 -1\nv 1 0 -1\nv 1 0 1\nv -1 0 1\nv 0 1.5 0\n"
+                                           "f 1 2 5\nf 2 3 5\nf 3 4 5\nf 4 1 5\nf 1 4 3\nf 1 3 2\n";
+  PreviewSession session(preview_source_for_file(folder / "pyramid.obj"));
+  const OrderedJson description = session.describe();
+  const OrderedJson& document = description["document"];
+  EXPECT_EQ(document["objects"][0]["mesh"], "pyramid.obj");
+  ASSERT_TRUE(document["lights"].is_array());
+  EXPECT_EQ(document["lights"].size(), 2u);
+  const std::string style = document["objects"][0]["style"].get<std::string>();
+  EXPECT_EQ(document["styles"][style]["look"], "phong");
+  bool light_listed = false, look_listed = false;
+  for (const auto& entry : description["schema"]) {
+    const std::string pointer = entry.value("path", "");
+    light_listed |= pointer == "/lights/0/intensity";
+    look_listed |= pointer == "/styles/" + style + "/look";
+  }
+  EXPECT_TRUE(light_listed && look_listed) << description["schema"].dump().substr(0, 400);
+
+  const SaveResult saved = session.save("pyramid.json", false);
+  const auto render = [&](const std::string& scene, const std::string& png) {
+    const testing::CommandResult result = testing::run_limner("render " + (folder / scene).string() + " --size 64x48 --spp 2 -o " +
+                                                              (folder / png).string() + " --quiet");
+    EXPECT_EQ(result.exit_code, 0) << result.output;
+    return decode_png_file(folder / png);
+  };
+  const Pixels from_obj = render("pyramid.obj", "obj.png");
+  const Pixels from_saved = render(saved.path, "saved.png");
+  ASSERT_EQ(from_obj.values.size(), from_saved.values.size());
+  EXPECT_TRUE(from_obj.values == from_saved.values);
+  fs::remove_all(folder);
 }
 
 TEST(PreviewSession, ANewerEditCancelsAStaleRender) {

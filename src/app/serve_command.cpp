@@ -27,6 +27,7 @@ struct ServeArguments {
   int port = 8080;
   int preview_size = 640;
   int threads = 0;
+  std::string root;
   bool quiet = false;
 };
 
@@ -49,6 +50,7 @@ int run_serve(const ServeArguments& arguments) {
   PreviewSessionOptions session_options;
   session_options.max_preview_size = arguments.preview_size;
   session_options.threads = arguments.threads;
+  session_options.read_root = arguments.root;
   if (!arguments.quiet) std::cerr << "limner: loading and preparing " << label << " ...\n";
   PreviewSession session(std::move(source), session_options);
 
@@ -103,7 +105,7 @@ std::function<int()> add_serve_command(CLI::App& app) {
   command->add_option("scene", arguments->scene,
                       "Scene file (.json, .gltf/.glb, or a mesh file). Omitted: the built-in demo scene.\n"
                       "Save writes into this file's folder (for the demo: the current folder), and the\n"
-                      "server reads no file outside it.");
+                      "server reads no file outside it (see --root).");
   command->add_option("--port", arguments->port, "TCP port (default 8080; 0 picks a free one).")->type_name("N");
   command->add_option("--host", arguments->host,
                       "Address to listen on (default 127.0.0.1, this machine only). 0.0.0.0 makes the page\n"
@@ -113,6 +115,11 @@ std::function<int()> add_serve_command(CLI::App& app) {
                       "Longest side of the full preview in pixels (default 640); the scene's own size if smaller.\n"
                       "Lower levels are 1/8, 1/4 and 1/2 of it.")
       ->type_name("PIXELS");
+  command->add_option("--root", arguments->root,
+                      "Let the scene read files (meshes, imports, brushes) from this folder and below, for a\n"
+                      "scene that names ../assets/...; it must hold the scene's folder. Save still writes\n"
+                      "only into the scene's own folder. Default: the scene's folder.")
+      ->type_name("FOLDER");
   command->add_option("--threads", arguments->threads, "Render threads; 0 = all cores (default).")->type_name("N");
   command->add_flag("-q,--quiet", arguments->quiet, "Print only the URL line.");
   command->footer(
@@ -120,6 +127,7 @@ std::function<int()> add_serve_command(CLI::App& app) {
       "  limner serve                         tune the built-in demo at http://127.0.0.1:8080/\n"
       "  limner serve examples/painterly/still-life.json --port 9000\n"
       "  limner serve shot.json --preview-size 960\n"
+      "  limner serve examples/painterly/sculpture.json --root examples   (it uses ../assets/)\n"
       "The page previews each change at once (a small image first, then finer ones up to the\n"
       "full preview at the scene's samples). Save, then render the saved file as usual:\n"
       "  limner render tuned.json -o tuned.png   (the same pixels as the preview at that size)\n"

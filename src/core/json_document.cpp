@@ -153,8 +153,8 @@ std::filesystem::path JsonDocument::resolve_file(const std::string& path, const 
   const fs::path file = fs::path(path).is_absolute() ? fs::path(path) : directory_ / path;
   if (confined_to_.empty()) return file;
   if (!path_inside_folder(file, confined_to_))
-    throw_input_error(where, "'" + path + "' is outside the scene's folder " + confined_to_.string() +
-                                 "; the preview server reads only files inside it");
+    throw_input_error(where, "'" + path + "' is outside " + confined_to_.string() +
+                                 ", the folder the preview server may read (limner serve --root widens it)");
   return file;
 }
 

@@ -34,8 +34,8 @@ namespace {
 // confinement (the preview server) each must lie inside the scene's folder.
 bool read_confined_file(std::vector<unsigned char>* out, std::string* error, const std::string& path, void* user) {
   if (!file_allowed(path)) {
-    if (error) *error += "'" + path + "' is outside the scene's folder " + confined_folder().string() +
-                         "; the preview server reads only files inside it";
+    if (error) *error += "'" + path + "' is outside " + confined_folder().string() +
+                         ", the folder the preview server may read (limner serve --root widens it)";
     return false;
   }
   return tinygltf::ReadWholeFile(out, error, path, user);

@@ -144,8 +144,17 @@ struct PreviewSession::Snapshot {
 PreviewSession::PreviewSession(PreviewSource source, PreviewSessionOptions options)
     : label_(std::move(source.label)),
       folder_(canonical_path(source.folder)),
+      read_root_(options.read_root.empty() ? folder_ : canonical_path(fs::absolute(options.read_root))),
       save_name_(std::move(source.save_name)),
       options_(options) {
+  if (!options.read_root.empty()) {
+    std::error_code error;
+    if (!fs::is_directory(read_root_, error))
+      throw_input_error(request_part("--root"), "--root " + options.read_root.string() + " is not a folder");
+    if (!path_inside_folder(folder_, read_root_))
+      throw_input_error(request_part("--root"), "the scene's folder " + folder_.string() + " is not inside --root " +
+                                                      read_root_.string());
+  }
   // A folder of our own (mkdtemp: fresh, mode 0700), not a predictable name another user could prepare.
   std::string scratch = (fs::temp_directory_path() / "limner-serve-XXXXXX").string();
   if (!::mkdtemp(scratch.data())) throw_render_error("cannot make a temporary folder in " + fs::temp_directory_path().string());
@@ -166,7 +175,7 @@ std::shared_ptr<PreviewSession::Snapshot> PreviewSession::make_snapshot(const st
   snapshot->generation = generation;
   snapshot->text = text;
   snapshot->base = JsonDocument::parse_text(text, label, folder_);
-  snapshot->base->confine_files_to(folder_);
+  snapshot->base->confine_files_to(read_root_);
   // Exactly what `limner render` does for a still: the animation's first frame.
   const Animation animation = read_scene_animation(*snapshot->base);
   snapshot->scene = std::make_unique<SceneDesc>(

@@ -25,12 +25,15 @@ namespace limner {
 struct PreviewSessionOptions {
   int max_preview_size = 640;  // long side of the full preview level, in pixels
   int threads = 0;             // render threads; 0 = all cores
+  // Files the scene names may be read from this folder and below (serve
+  // --root); empty: the scene's own folder. Save writes into the scene's folder either way.
+  std::filesystem::path read_root;
 };
 
-// Where the scene came from and where Save may write.
 // Error locations in an edited document name the source with this after it.
 inline constexpr std::string_view kEditedDocumentSuffix = " (as edited)";
 
+// Where the scene came from and where Save may write.
 struct PreviewSource {
   std::string document_text;     // the scene JSON, keys in the order to keep
   std::string label;             // "teapot.json" or "builtin:demo", for errors and the page
@@ -110,7 +113,8 @@ class PreviewSession {
   std::shared_ptr<const Snapshot> current() const;
 
   std::string label_;
-  std::filesystem::path folder_;
+  std::filesystem::path folder_;     // the scene's: Save writes here
+  std::filesystem::path read_root_;  // files the scene names must be inside it
   std::string save_name_;
   PreviewSessionOptions options_;
   std::filesystem::path scratch_;  // private temporary folder for encoding PNGs

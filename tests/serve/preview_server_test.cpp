@@ -510,7 +510,7 @@ TEST_F(PreviewServerTest, SceneFilesOutsideTheFolderAreNotRead) {
     OrderedJson edited = document();
     edited["objects"][0]["mesh"] = mesh;
     const OrderedJson error = post_scene(edited, 400);
-    EXPECT_NE(error["error"].get<std::string>().find("outside the scene's folder"), std::string::npos) << error.dump();
+    EXPECT_NE(error["error"].get<std::string>().find("the folder the preview server may read"), std::string::npos) << error.dump();
     edited = document();
     edited["import"] = mesh;
     EXPECT_NE(post_scene(edited, 400)["error"].get<std::string>().find("outside"), std::string::npos);
@@ -556,7 +556,7 @@ TEST_F(PreviewServerTest, FilesThatSceneFilesNameMustBeInsideTheFolderToo) {
   write_triangle_gltf(folder_ / "leaky.gltf", "../" + outside_bin.filename().string(), outside_bin);
   edited["objects"][0]["mesh"] = "leaky.gltf";
   const OrderedJson error = post_scene(edited, 400);
-  EXPECT_NE(error["error"].get<std::string>().find("outside the scene's folder"), std::string::npos) << error.dump();
+  EXPECT_NE(error["error"].get<std::string>().find("the folder the preview server may read"), std::string::npos) << error.dump();
   fs::remove(outside_bin);
 }
 
@@ -669,6 +669,40 @@ TEST(PreviewSession, AMeshFileBecomesAnEditableSceneThatRendersTheSame) {
   ASSERT_EQ(from_obj.values.size(), from_saved.values.size());
   EXPECT_TRUE(from_obj.values == from_saved.values);
   fs::remove_all(folder);
+}
+
+// --root: a scene naming ../assets/... can be served from a folder above
+// both; reading stops at that folder and Save still writes only beside the scene.
+TEST(PreviewSession, ARootAboveTheSceneWidensReadingButNotSaving) {
+  const fs::path root = make_scratch_folder("root");
+  fs::create_directories(root / "assets");
+  fs::create_directories(root / "shots");
+  std::ofstream(root / "assets" / "tri.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  OrderedJson scene = small_demo();
+  scene["objects"][0]["mesh"] = "../assets/tri.obj";
+  scene["objects"][0]["subdivision"] = 0;
+  std::ofstream(root / "shots" / "shot.json") << scene.dump();
+  const PreviewSource source = preview_source_for_file(root / "shots" / "shot.json");
+  try {
+    PreviewSession confined(source);
+    ADD_FAILURE() << "../assets was read without --root";
+  } catch (const Error& error) {
+    EXPECT_NE(error.message().find("--root"), std::string::npos) << error.message();
+  }
+  PreviewSessionOptions options;
+  options.read_root = root;
+  PreviewSession session(source, options);
+  EXPECT_THROW(session.save("../escape.json", false), SaveRefused);
+  EXPECT_FALSE(fs::exists(root / "escape.json"));
+  EXPECT_EQ(session.save("tuned.json", false).path, "tuned.json");
+  EXPECT_TRUE(fs::exists(root / "shots" / "tuned.json"));
+  // Above the root is still out of reach.
+  scene["objects"][0]["mesh"] = "../../" + root.filename().string() + "-elsewhere.obj";
+  EXPECT_THROW(session.update(scene), Error);
+  // A root that does not hold the scene is refused.
+  options.read_root = root / "assets";
+  EXPECT_THROW(PreviewSession(source, options), Error);
+  fs::remove_all(root);
 }
 
 TEST(PreviewSession, ANewerEditCancelsAStaleRender) {

@@ -3,14 +3,17 @@
 #include "core/parameter_recorder.h"
 #include "look/look.h"
 #include "look/watercolor_parameters.h"
+#include "scene/animation.h"
 #include "scene/scene_loader.h"
 #include "serve/parameter_descriptions.h"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <mutex>
 #include <optional>
 #include <set>
+#include <sstream>
 
 namespace limner {
 
@@ -19,6 +22,10 @@ namespace {
 // Additions of {} tried before giving up: each round can only uncover objects
 // nested one level deeper, and the looks nest three deep (texture.gain_before).
 constexpr int kMaxExpansionRounds = 8;
+
+// Key sets of kind-switching analyses kept (see keys_read_with): a handful per
+// reader and choice, so this is only a bound against unusual documents.
+constexpr size_t kMaxCachedKeySets = 1024;
 
 // A key as read, merged over every read of it (a reader may look at a value
 // raw first and then through a typed getter).
@@ -267,6 +274,132 @@ std::optional<Json> entry_for(const ReadKey& key, const Reading& reading, const 
   return entry;
 }
 
+// ---------------------------------------------------------------- kind switches
+// A choice such as a style's look, a light's type or a layer's kind decides
+// which other keys its object may hold: after look=watercolor a phong style's
+// diffuse_color is an unknown key. For each choice in a present object the
+// object is read alone with each choice (and its required keys), and when the
+// keys read differ, the entry says which keys every choice accepts, so that
+// the page replaces the object by those and the new choice.
+
+// The keys read directly in the object at `block` (got or only accepted).
+std::set<std::string> keys_read_in(const Reading& reading, const JsonPointer& block) {
+  std::set<std::string> keys;
+  for (const ReadKey& key : reading.keys)
+    if (!key.parameter.pointer.empty() && key.parameter.pointer.parent_pointer() == block)
+      keys.insert(key.parameter.pointer.back());
+  return keys;
+}
+
+// The keys read in `block` when it holds only `minimal`, or nothing when that
+// does not load. The rest of the document is kept (the readers need its
+// objects) but not its animation, whose tracks may name keys of `block` that
+// `minimal` leaves out. What a reader reads in an object depends on that
+// object and where it is (`pattern`), not on the rest, so results are kept
+// for every later schema (a schema is built after every edit).
+std::optional<std::set<std::string>> keys_read_with(const JsonDocument& document, const JsonPointer& block,
+                                                    const Json& minimal, const std::string& pattern) {
+  static std::mutex mutex;
+  static std::map<std::string, std::set<std::string>> cache;
+  const std::string cache_key = pattern + " " + minimal.dump();
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (const auto found = cache.find(cache_key); found != cache.end()) return found->second;
+  }
+  JsonDocument alone(document);
+  alone.root().erase("animation");
+  alone.root()[block] = minimal;
+  std::set<std::string> keys;
+  try {
+    keys = keys_read_in(read_document(alone), block);
+  } catch (const Error&) {
+    return std::nullopt;  // not cached: a failure may come from elsewhere (a mesh file that went away)
+  } catch (const Json::exception&) {
+    return std::nullopt;
+  }
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (cache.size() >= kMaxCachedKeySets) cache.clear();
+  cache.emplace(cache_key, keys);
+  return keys;
+}
+
+// Adds "switches_kind" and "common_keys" to the choice entries that switch their object's kind.
+void mark_kind_switches(std::vector<Json>& entries, const Reading& reading, const JsonDocument& document) {
+  std::map<std::string, std::vector<const Json*>> by_group;
+  for (const Json& entry : entries) by_group[entry["group"].get<std::string>()].push_back(&entry);
+  for (Json& entry : entries) {
+    if (entry["type"] != "choice" || entry["choices"].size() < 2) continue;
+    const std::string group = entry["group"];
+    const JsonPointer block(group);
+    const Json object = value_at(document.root(), block);
+    if (!object.is_object()) continue;  // an absent object: setting the choice adds it with nothing stale
+    // The object alone keeps its required keys (a style's look, a layer's kind, an object's mesh).
+    Json minimal = Json::object();
+    for (const Json* sibling : by_group[group]) {
+      const std::string key = (*sibling)["key"];
+      if (sibling != &entry && object.contains(key) && (*sibling)["default"].is_null() &&
+          ((*sibling)["type"] == "choice" || (*sibling)["type"] == "string"))
+        minimal[key] = object[key];
+    }
+    const std::string pattern = pattern_of(block, reading.looks) + "|" + entry["key"].get<std::string>();
+    std::optional<std::set<std::string>> common;
+    bool differ = false, known = true;
+    for (const Json& choice : entry["choices"]) {
+      minimal[entry["key"].get<std::string>()] = choice;
+      const std::optional<std::set<std::string>> keys = keys_read_with(document, block, minimal, pattern);
+      if (!keys) {
+        known = false;
+        break;
+      }
+      if (!common) {
+        common = keys;
+        continue;
+      }
+      differ = differ || *keys != *common;
+      std::set<std::string> both;
+      std::set_intersection(common->begin(), common->end(), keys->begin(), keys->end(), std::inserter(both, both.end()));
+      *common = std::move(both);
+    }
+    if (!known || !differ) continue;
+    entry["switches_kind"] = true;
+    entry["common_keys"] = *common;
+  }
+}
+
+// ---------------------------------------------------------------- animated keys
+// A track writes its value into the document at the frame the preview shows,
+// over whatever the key holds, so an edit of an animated key shows nothing.
+
+std::vector<std::string> segments_of(const std::string& dotted) {
+  std::vector<std::string> segments;
+  std::stringstream stream(dotted);
+  for (std::string segment; std::getline(stream, segment, '.');) segments.push_back(segment);
+  return segments;
+}
+
+bool starts_with(const std::vector<std::string>& tokens, const std::vector<std::string>& prefix) {
+  return prefix.size() <= tokens.size() && std::equal(prefix.begin(), prefix.end(), tokens.begin());
+}
+
+// Adds "animated" to every entry, and "animation_tracks" (the tracks' indices) to
+// those a track sets: the key itself, an object above it, or a part of its value
+// (one coordinate of a vector). An optional object is not animated by a track of
+// a key inside it: its other keys stay editable.
+void mark_animated(std::vector<Json>& entries, const JsonDocument& document) {
+  const Animation animation = read_animation(std::make_shared<JsonDocument>(document));
+  std::vector<std::vector<std::string>> tracks;
+  for (const AnimationTrack& track : animation.tracks) tracks.push_back(segments_of(track.path));
+  for (Json& entry : entries) {
+    const std::vector<std::string> tokens = tokens_of(JsonPointer(entry["path"].get<std::string>()));
+    Json indices = Json::array();
+    for (size_t t = 0; t < tracks.size(); ++t)
+      if (starts_with(tokens, tracks[t]) || (entry["type"] != "object" && starts_with(tracks[t], tokens)))
+        indices.push_back(animation.tracks[t].index);
+    entry["animated"] = !indices.empty();
+    if (!indices.empty()) entry["animation_tracks"] = std::move(indices);
+  }
+}
+
 }  // namespace
 
 Json build_parameter_schema(const std::shared_ptr<JsonDocument>& document) {
@@ -289,6 +422,8 @@ Json build_parameter_schema(const std::shared_ptr<JsonDocument>& document) {
   std::erase_if(entries, [&](const Json& entry) {
     return entry["type"] == "object" && entry["value"].is_null() && !holding.count(entry["path"].get<std::string>());
   });
+  mark_kind_switches(entries, reading, *document);
+  mark_animated(entries, *document);
   return in_tree_order(std::move(entries));
 }
 

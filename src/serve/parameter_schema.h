@@ -25,7 +25,16 @@
 //    "slider_min", "slider_max", "step": always for number and integer (slider_min < slider_max),
 //    "choices": for choice,
 //    "description": one line,
-//    "geometry": bool}
+//    "geometry": bool,
+//    "switches_kind": true, "common_keys": [keys] (only on a choice that decides
+//        which other keys its object may hold: a style's look, a light's type, a
+//        layer's kind, a brush layer's lighting, painterly compositing; the keys
+//        every choice accepts, the choice's own included. Changing it keeps
+//        those and drops the rest, or the old kind's keys are unknown keys),
+//    "animated": bool, "animation_tracks": [indices into animation.tracks]
+//        (only when animated: a track sets the key, an object above it or a
+//        part of it, at the frame the preview shows, so an edit of it shows
+//        nothing there)}
 // An "object" entry stands for an optional nested object: "value" is the
 // object or null when absent; the keys inside it are listed either way.
 //

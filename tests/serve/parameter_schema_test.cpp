@@ -5,6 +5,7 @@
 #include "serve/parameter_schema.h"
 
 #include "core/parameter_recorder.h"
+#include "look/look.h"
 #include "look/watercolor_parameters.h"
 #include "render/renderer.h"
 #include "scene/scene_loader.h"
@@ -252,6 +253,132 @@ TEST(ParameterSchema, ObjectPaintsAreOneEntry) {
   ASSERT_NE(indigo, nullptr);
   EXPECT_EQ((*indigo)["type"], "paint");
   EXPECT_EQ(entry_at(schema, "/paints/indigo/K"), nullptr);
+}
+
+// Loads as `limner render` does: the scene, then every style's look.
+void load_with_looks(const std::shared_ptr<JsonDocument>& document) {
+  const SceneDesc scene = load_scene_document(document);
+  for (const StyleDesc& style : scene.styles) create_look(style.look, style.params, LookContext{&scene}, style.params.location());
+}
+
+// `folder`: where the scene's relative paths (an imported glTF file) lead.
+bool loads(const Json& root, const fs::path& folder = {}) {
+  try {
+    load_with_looks(JsonDocument::from_json(root, "switched.json", folder));
+    return true;
+  } catch (const Error&) {
+    return false;
+  }
+}
+
+std::vector<std::string> strings_of(const Json& array) { return array.get<std::vector<std::string>>(); }
+
+// A choice that decides which keys its object holds names the keys every
+// choice accepts; a phong style switched to watercolor keeps only its look.
+TEST(ParameterSchema, KindSwitchingChoicesNameTheKeysEveryKindAccepts) {
+  const auto phong = read_scene_document(fs::path(LIMNER_SOURCE_DIR) / "examples/basics/teapot-phong.json");
+  const Json schema = build_parameter_schema(phong);
+  const Json* look = entry_at(schema, "/styles/porcelain/look");
+  ASSERT_NE(look, nullptr);
+  ASSERT_TRUE(look->value("switches_kind", false));
+  // phong's colours, watercolor's layers and painterly's strokes have nothing in common.
+  EXPECT_EQ(strings_of((*look)["common_keys"]), std::vector<std::string>{"look"});
+  // Every light has a name, a colour, an intensity and shadows (docs/scene-format.md).
+  const Json* type = entry_at(schema, "/lights/0/type");
+  ASSERT_NE(type, nullptr);
+  ASSERT_TRUE(type->value("switches_kind", false));
+  EXPECT_EQ(strings_of((*type)["common_keys"]),
+            (std::vector<std::string>{"color", "intensity", "name", "shadows", "type"}));
+  // Both camera types read fov and height: nothing to drop.
+  const Json* camera_type = entry_at(schema, "/camera/type");
+  ASSERT_NE(camera_type, nullptr);
+  EXPECT_FALSE(camera_type->contains("switches_kind"));
+
+  // The bug this is for: the choice alone leaves the old kind's keys, which are refused.
+  Json watercolor = phong->root();
+  watercolor["styles"]["porcelain"]["look"] = "watercolor";
+  EXPECT_FALSE(loads(watercolor));
+  Json point = phong->root();
+  point["lights"][0]["type"] = "point";
+  EXPECT_FALSE(loads(point));
+
+  // Every layer kind has a paint, a texture, a thickness gain and edge softening (docs/watercolor.md).
+  const Json demo = build_parameter_schema(demo_scene_document());
+  const Json* kind = entry_at(demo, "/styles/watercolor/layers/0/kind");
+  ASSERT_NE(kind, nullptr);
+  ASSERT_TRUE(kind->value("switches_kind", false));
+  EXPECT_EQ(strings_of((*kind)["common_keys"]),
+            (std::vector<std::string>{"edge_softening", "kind", "paint", "texture", "thickness_gain"}));
+  for (const char* same : {"/styles/watercolor/layers/0/texture/follow", "/objects/0/style"}) {
+    const Json* entry = entry_at(demo, same);
+    ASSERT_NE(entry, nullptr) << same;
+    EXPECT_FALSE(entry->contains("switches_kind")) << same;
+  }
+}
+
+// In every example, an object switched to any other choice of a kind switch,
+// keeping only the keys every choice accepts, loads.
+TEST(ParameterSchema, AKindSwitchKeepingTheCommonKeysLoads) {
+  int switches = 0;
+  for (const fs::path& scene : example_scenes()) {
+    const auto document = read_scene_document(scene);
+    Json root = document->root();
+    root.erase("animation");  // a track may set a key of the old kind (a light's direction): the user's to resolve
+    for (const Json& entry : build_parameter_schema(document)) {
+      if (!entry.value("switches_kind", false)) continue;
+      const JsonPointer group(entry["group"].get<std::string>());
+      const Json& object = root.at(group);
+      for (const Json& choice : entry["choices"]) {
+        if (choice == object.value(entry["key"].get<std::string>(), Json())) continue;
+        Json kept = Json::object();
+        for (const std::string& key : strings_of(entry["common_keys"]))
+          if (object.contains(key)) kept[key] = object[key];
+        kept[entry["key"].get<std::string>()] = choice;
+        Json switched = root;
+        switched[group] = kept;
+        EXPECT_TRUE(loads(make_watercolor_layers_explicit(*JsonDocument::from_json(switched, "s.json"))->root(),
+                          scene.parent_path()))
+            << scene.filename() << ": " << entry["path"] << " = " << choice;
+        ++switches;
+      }
+    }
+  }
+  EXPECT_GT(switches, 50);
+}
+
+// A key an animation track sets at the frame shown says so, with the track.
+TEST(ParameterSchema, KeysAnAnimationTrackSetsAreMarked) {
+  const Json turntable = build_parameter_schema(
+      read_scene_document(fs::path(LIMNER_SOURCE_DIR) / "examples/animation/turntable-watercolor.json"));
+  auto tracks_of = [](const Json& schema, const std::string& path) {
+    const Json* entry = entry_at(schema, path);
+    EXPECT_NE(entry, nullptr) << path;
+    if (!entry) return Json();
+    EXPECT_EQ((*entry)["animated"].get<bool>(), entry->contains("animation_tracks")) << path;
+    return entry->value("animation_tracks", Json::array());
+  };
+  // The file's tracks: 0 objects.0.transform.rotate, 1 lights.0.direction, 2 lights.0.color.
+  EXPECT_EQ(tracks_of(turntable, "/objects/0/transform/rotate"), Json::parse("[0]"));
+  EXPECT_EQ(tracks_of(turntable, "/lights/0/direction"), Json::parse("[1]"));
+  EXPECT_EQ(tracks_of(turntable, "/lights/0/color"), Json::parse("[2]"));
+  EXPECT_EQ(tracks_of(turntable, "/lights/0/intensity"), Json::array());
+  EXPECT_EQ(tracks_of(turntable, "/lights/1/intensity"), Json::array());
+  EXPECT_EQ(tracks_of(turntable, "/objects/0/transform"), Json::array());  // its other keys stay editable
+
+  // A track of a whole object animates every key in it; one of a coordinate, the vector.
+  const Json partial = build_parameter_schema(document_of(R"({
+    "camera": {"position": [0, 1, 4], "look_at": [0, 0, 0]},
+    "lights": [{"type": "directional"}, {"type": "ambient", "intensity": 0.2}],
+    "objects": [{"mesh": "builtin:sphere"}],
+    "animation": {"frames": [1, 10], "tracks": [
+      {"path": "camera.position.1", "keys": [[1, 1], [10, 2]]},
+      {"path": "lights.1", "interpolation": "step", "keys": [[1, {"type": "ambient", "intensity": 0.1}]]}]}})"));
+  EXPECT_EQ(tracks_of(partial, "/camera/position"), Json::parse("[0]"));
+  EXPECT_EQ(tracks_of(partial, "/camera/look_at"), Json::array());
+  EXPECT_EQ(tracks_of(partial, "/lights/1/intensity"), Json::parse("[1]"));
+  EXPECT_EQ(tracks_of(partial, "/lights/0/direction"), Json::array());
+  for (const Json& entry : build_parameter_schema(demo_scene_document()))
+    EXPECT_FALSE(entry["animated"].get<bool>()) << entry["path"];
 }
 
 TEST(ParameterSchema, TheDocumentIsNotChangedAndABadOneIsAnError) {

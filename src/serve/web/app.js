@@ -20,14 +20,17 @@ function getAt(root, pointer) {
   return node;
 }
 
-// Creates missing parents as objects (the schema's optional groups are objects).
+const isIndex = (token) => /^\d+$/.test(token);
+
+// Creates missing parents: an array where the next token is an index (the
+// scene's lists: lights, objects, layers), else an object (optional groups).
 function setAt(root, pointer, value) {
   const tokens = parsePointer(pointer);
   let node = root;
-  for (const token of tokens.slice(0, -1)) {
-    if (node[token] === null || typeof node[token] !== 'object') node[token] = {};
+  tokens.slice(0, -1).forEach((token, i) => {
+    if (node[token] === null || typeof node[token] !== 'object') node[token] = isIndex(tokens[i + 1]) ? [] : {};
     node = node[token];
-  }
+  });
   node[tokens.at(-1)] = value;
 }
 
@@ -39,6 +42,13 @@ function removeAt(root, pointer) {
     node = node[token];
   }
   if (node && typeof node === 'object' && !Array.isArray(node)) delete node[tokens.at(-1)];
+}
+
+// The dotted path errors name (JsonDocument::display_path): styles.wc.layers[0].k_specular.
+function displayPath(pointer) {
+  let path = '';
+  for (const token of parsePointer(pointer)) path += isIndex(token) ? `[${token}]` : (path ? '.' : '') + token;
+  return path;
 }
 
 function deepEqual(a, b) {
@@ -81,26 +91,60 @@ function showError(body, status) {
   bar.replaceChildren(element('strong', { text: message }));
   if (body && body.location) bar.append(element('span', { class: 'location', text: body.location }));
   bar.hidden = false;
-  for (const r of document.querySelectorAll('.entry.invalid')) r.classList.remove('invalid');
-  // The location ends with the JSON pointer in parentheses: mark that control.
-  const match = body && body.location && /\(([^()]*)\)\s*$/.exec(body.location);
-  if (match) {
-    let pointer = match[1];
-    while (pointer && !rows.has(pointer)) pointer = pointer.slice(0, pointer.lastIndexOf('/'));
-    if (rows.has(pointer)) rows.get(pointer).row.classList.add('invalid');
+  for (const r of document.querySelectorAll('.invalid')) r.classList.remove('invalid');
+  const row = body && typeof body.location === 'string' ? rowOfLocation(body.location) : null;
+  if (row) row.classList.add('invalid');
+}
+
+// A location ends with the value's dotted path in parentheses, "file:line:col (json.path)"
+// (preview_server.cpp's location_text); the file label may hold parentheses and a key may
+// hold dots, so the rows' own paths are matched against its end rather than parsed out of
+// it. A path below every row (inside a paint) marks the nearest row or section above it.
+function rowOfLocation(location) {
+  if (!location.endsWith(')')) return null;
+  // A row, else the section of an object without a row of its own (a layer missing its kind).
+  const byPath = new Map();
+  for (const details of document.querySelectorAll('#params details[data-group]')) {
+    if (details.dataset.group) byPath.set(displayPath(details.dataset.group), details);
   }
+  for (const [pointer, entry] of rows) byPath.set(displayPath(pointer), entry.row);
+  for (let open = location.indexOf(' ('); open !== -1; open = location.indexOf(' (', open + 1)) {
+    for (let path = location.slice(open + 2, -1); path; path = path.replace(/(\.[^.[]*|\[\d+\])$/, '')) {
+      if (byPath.has(path)) return byPath.get(path);
+      if (!/(\.[^.[]*|\[\d+\])$/.test(path)) break;
+    }
+  }
+  return null;
 }
 
 function clearError() {
   $('#error').hidden = true;
-  for (const r of document.querySelectorAll('.entry.invalid')) r.classList.remove('invalid');
+  for (const r of document.querySelectorAll('.invalid')) r.classList.remove('invalid');
 }
 
 function setRefining(on) { $('#refining').hidden = !on; }
 
 // ---------------------------------------------------------------- sending the document
 // At most one POST in flight; edits made meanwhile are sent, newest only, when it returns.
-const sender = { timer: null, inFlight: false, dirty: false, refused: false, waiters: [] };
+// `since` holds the changes made after the document in flight was sent: the server's
+// answer is that document as it stored it (with the default watercolor layers written
+// out), and the page takes it as its own with those changes made again on top.
+const sender = { timer: null, inFlight: false, dirty: false, refused: false, waiters: [], since: [] };
+
+// Every change to the document goes through here.
+function change(pointer, value) {
+  if (value === undefined) removeAt(doc, pointer);
+  else setAt(doc, pointer, value);
+  sender.since.push({ pointer, value: value === undefined ? undefined : structuredClone(value) });
+}
+
+function adopt(stored) {
+  doc = structuredClone(stored);
+  for (const { pointer, value } of sender.since) {
+    if (value === undefined) removeAt(doc, pointer);
+    else setAt(doc, pointer, structuredClone(value));
+  }
+}
 
 function scheduleSend() {
   sender.dirty = true;
@@ -113,6 +157,7 @@ async function flush() {
   if (sender.inFlight || !sender.dirty) return;
   sender.dirty = false;
   sender.inFlight = true;
+  sender.since = [];
   try {
     const response = await fetch('/api/scene', {
       method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ document: doc }),
@@ -121,6 +166,7 @@ async function flush() {
     if (response.ok && body) {
       sender.refused = false;
       clearError();
+      adopt(body.document);
       accept(body);
     } else {
       sender.refused = true;
@@ -142,23 +188,49 @@ function settled() {
 }
 
 function edit(pointer, value) {
-  if (value === undefined) removeAt(doc, pointer);
-  else setAt(doc, pointer, value);
+  change(pointer, value);
   rows.get(pointer)?.update();
   refreshLabels();
   scheduleSend();
+}
+
+// A choice that decides which keys its object may hold (a style's look, a light's type,
+// a layer's kind): set, or reset (`value` undefined) to another kind, the object keeps only
+// the keys every choice accepts, in their order, or the old kind's keys would be refused
+// as unknown. The new kind's panels follow with the server's answer.
+function switchKind(entry, value) {
+  const block = getAt(doc, entry.group);
+  const isObject = block !== null && typeof block === 'object' && !Array.isArray(block);
+  if (!isObject || deepEqual(block[entry.key] ?? entry.default, value ?? entry.default)) {
+    edit(entry.path, value);
+    return;
+  }
+  const kept = {};
+  for (const [key, old] of Object.entries(block)) {
+    if (key === entry.key) { if (value !== undefined) kept[key] = value; }
+    else if (entry.common_keys.includes(key)) kept[key] = old;
+  }
+  if (value !== undefined) kept[entry.key] = value;
+  edit(entry.group, kept);
+  for (const [pointer, { update }] of rows) if (pointer.startsWith(`${entry.group}/`)) update();
+}
+
+// Setting or resetting a key; a kind switch takes its object's stale keys with it.
+function editEntry(entry, value) {
+  if (entry.switches_kind) switchKind(entry, value);
+  else edit(entry.path, value);
 }
 
 // ---------------------------------------------------------------- accepting a state
 function accept(state) {
   const first = scene === null;
   scene = state;
-  // The page's document stays the one edited: a response may be older than the latest edit.
   if (first) doc = structuredClone(state.document);
   $('#source').textContent = state.source;
   if (first) $('#save-path').value = state.save_path || 'tuned.json';
   const signature = JSON.stringify([
-    state.schema.map((e) => [e.path, e.group, e.type, e.default, e.choices, e.slider_min, e.slider_max, e.step, e.min, e.max]),
+    state.schema.map((e) => [e.path, e.group, e.type, e.default, e.choices, e.slider_min, e.slider_max, e.step, e.min, e.max,
+      e.common_keys, e.animation_tracks]),
     state.paints.map((p) => [p.name, p.over_white, p.over_black]),
   ]);
   if (signature !== structure) {
@@ -318,12 +390,19 @@ function entryRow(entry) {
   const reset = element('button', {
     type: 'button', class: 'reset', 'data-reset': entry.path,
     title: required ? 'required: there is no default to reset to'
-                    : `reset to the default (${JSON.stringify(entry.default)}): removes the key`,
-    text: '↺', onclick: () => edit(entry.path, undefined),
+                    : `reset to the default (${JSON.stringify(entry.default)}): removes the key` +
+                      (entry.switches_kind ? ', and the keys that not every kind accepts' : ''),
+    text: '↺', onclick: () => editEntry(entry, undefined),
   });
   reset.disabled = required;
   const description = element('div', { class: 'desc', text: entry.description });
-  row.append(element('div', { class: 'line' }, label, control.element, reset), description);
+  const line = element('div', { class: 'line' }, label, control.element, reset);
+  if (entry.animated) {
+    row.classList.add('animated');
+    line.insertBefore(element('span', { class: 'badge animated', title: animationNote(entry, true), text: 'animated' }), reset);
+    description.append(element('span', { class: 'animated-note', text: ` ${animationNote(entry, false)}` }));
+  }
+  row.append(line, description);
 
   // The mark, and the control's value unless the user is typing or dragging in it.
   const update = () => {
@@ -337,6 +416,20 @@ function entryRow(entry) {
   rows.set(entry.path, { row, update });
   update();
   return row;
+}
+
+// What a track does to a key: the preview shows the animation's first frame, and the
+// track writes its value there over the document's. `long`: the tooltip's words.
+function animationNote(entry, long) {
+  const frames = doc && doc.animation && Array.isArray(doc.animation.frames) ? doc.animation.frames : null;
+  const frame = frames && Number.isFinite(frames[0]) ? `frame ${frames[0]}` : 'the first frame';
+  const tracks = (entry.animation_tracks ?? []).map((t) => {
+    const path = doc?.animation?.tracks?.[t]?.path;
+    return `track ${t}` + (typeof path === 'string' ? ` (${path})` : '');
+  }).join(' and ') || 'a track';
+  if (!long) return `Animated: ${tracks} sets it at ${frame}, the frame shown.`;
+  return `Driven by the animation: ${tracks} sets this value at ${frame}, the frame the preview shows, so an ` +
+    'edit here changes only what the track does not set. Edit the track\'s keys (animation.tracks) to change it.';
 }
 
 function makeControl(entry) {
@@ -399,7 +492,7 @@ function choiceControl(entry) {
   const select = element('select', { 'data-path': entry.path, 'aria-label': entry.key });
   const choices = entry.choices ?? [];
   for (const c of choices) select.append(element('option', { value: c, text: c }));
-  select.addEventListener('change', () => edit(entry.path, select.value));
+  select.addEventListener('change', () => editEntry(entry, select.value));
   return {
     element: element('span', { class: 'control' }, select),
     set(value) {
@@ -693,23 +786,23 @@ const isVec3 = (v) => Array.isArray(v) && v.length === 3 && v.every(Number.isFin
 function editableCamera() {
   const resolved = scene.camera;
   if (!doc.camera || typeof doc.camera !== 'object' || Array.isArray(doc.camera)) {
-    doc.camera = { type: resolved.type === 'orthographic' ? 'orthographic' : 'perspective' };
-    if (doc.camera.type === 'orthographic') doc.camera.height = resolved.ortho_height;
-    else doc.camera.fov = resolved.fov;
-    doc.camera.position = [...resolved.position];
-    doc.camera.look_at = [...resolved.look_at];
-    doc.camera.up = [...resolved.up];
+    const camera = { type: resolved.type === 'orthographic' ? 'orthographic' : 'perspective' };
+    if (camera.type === 'orthographic') camera.height = resolved.ortho_height;
+    else camera.fov = resolved.fov;
+    camera.position = [...resolved.position];
+    camera.look_at = [...resolved.look_at];
+    camera.up = [...resolved.up];
+    change('/camera', camera);
     // An imported camera's aspect ratio may have set the image size; keep that size.
     const size = scene.render_size;
-    if (size && (!doc.render || typeof doc.render !== 'object')) doc.render = {};
+    if (size && (!doc.render || typeof doc.render !== 'object')) change('/render', {});
     if (size && doc.render.width === undefined && doc.render.height === undefined) {
-      doc.render.width = size.width;
-      doc.render.height = size.height;
+      change('/render/width', size.width);
+      change('/render/height', size.height);
     }
   }
   const camera = doc.camera;
   return {
-    camera,
     position: isVec3(camera.position) ? camera.position : resolved.position,
     look: isVec3(camera.look_at) ? camera.look_at : resolved.look_at,
     up: vec.normalize(isVec3(camera.up) ? camera.up : resolved.up),
@@ -719,9 +812,9 @@ function editableCamera() {
   };
 }
 
-function writeCamera(camera, position, look) {
-  camera.position = round(position);
-  camera.look_at = round(look);
+function writeCamera(position, look) {
+  change('/camera/position', round(position));
+  change('/camera/look_at', round(look));
   for (const p of ['/camera/position', '/camera/look_at']) rows.get(p)?.update();
   refreshLabels();
   scheduleSend();
@@ -737,7 +830,7 @@ function orbit(dx, dy) {
   const target = Math.max(0.02, Math.min(Math.PI - 0.02, polar - dy * 0.008));
   const right = vec.normalize(vec.cross(c.up, offset));
   offset = vec.rotate(offset, right, target - polar);  // dragging down raises the eye
-  writeCamera(c.camera, vec.add(c.look, vec.scale(vec.normalize(offset), distance)), c.look);
+  writeCamera(vec.add(c.look, vec.scale(vec.normalize(offset), distance)), c.look);
 }
 
 function pan(dx, dy) {
@@ -750,21 +843,21 @@ function pan(dx, dy) {
   // World size of one screen pixel at the look_at distance.
   const pixel = c.ortho ? c.height / height : 2 * vec.length(offset) * Math.tan((c.fov * Math.PI) / 360) / height;
   const delta = vec.add(vec.scale(right, -dx * pixel), vec.scale(up, dy * pixel));
-  writeCamera(c.camera, vec.add(c.position, delta), vec.add(c.look, delta));
+  writeCamera(vec.add(c.position, delta), vec.add(c.look, delta));
 }
 
 function zoom(deltaY) {
   const c = editableCamera();
   const factor = Math.exp(Math.max(-200, Math.min(200, deltaY)) * 0.0015);
   if (c.ortho) {
-    c.camera.height = Math.round(Math.max(1e-4, c.height * factor) * 1e5) / 1e5;
+    change('/camera/height', Math.round(Math.max(1e-4, c.height * factor) * 1e5) / 1e5);
     rows.get('/camera/height')?.update();
     scheduleSend();
     return;
   }
   const offset = vec.sub(c.position, c.look);
   const distance = Math.max(1e-3, vec.length(offset) * factor);
-  writeCamera(c.camera, vec.add(c.look, vec.scale(vec.normalize(offset), distance)), c.look);
+  writeCamera(vec.add(c.look, vec.scale(vec.normalize(offset), distance)), c.look);
 }
 
 // While the mouse moves only the low levels are fetched; the rest once it rests.

@@ -2,6 +2,9 @@
 // playwright-core. Opens the page, waits for the fully refined preview, checks the paint
 // picker, moves a slider and sees a new image, saves tuned.json and finds the value in it,
 // resets the value, orbits the camera with the mouse, and saves over the file keeping a backup.
+// Then, on a small scene of its own with a phong style: switches the look to watercolor and
+// a light's type, edits a layer of the new look, marks an animated key, and has an error
+// marked on the control it names.
 //   node tests/e2e/serve_e2e.mjs path/to/limner
 import { spawn } from 'node:child_process';
 import fs from 'node:fs';
@@ -22,13 +25,15 @@ const check = (condition, message) => { if (!condition) throw new Failure(messag
 const getAt = (root, pointer) => pointer.slice(1).split('/')
   .reduce((node, token) => (node !== null && typeof node === 'object' && token in node ? node[token] : undefined), root);
 
-let server = null;
+const servers = [];
 let browser = null;
 let folder = null;
 let serverOutput = '';
 
+const running = (server) => server.exitCode === null && server.signalCode === null;
+
 function cleanUp() {
-  if (server && server.exitCode === null && server.signalCode === null) server.kill('SIGKILL');
+  for (const server of servers) if (running(server)) server.kill('SIGKILL');
   if (folder) fs.rmSync(folder, { recursive: true, force: true });
 }
 
@@ -42,9 +47,10 @@ const watchdog = setTimeout(() => {
 }, TOTAL_TIMEOUT_MS);
 watchdog.unref();
 
-function startServer(limner, cwd) {
+function startServer(limner, cwd, scene = []) {
   return new Promise((resolve, reject) => {
-    server = spawn(limner, ['serve', '--port', '0'], { cwd, stdio: ['ignore', 'pipe', 'pipe'] });
+    const server = spawn(limner, ['serve', ...scene, '--port', '0'], { cwd, stdio: ['ignore', 'pipe', 'pipe'] });
+    servers.push(server);
     let stdout = '';
     const timer = setTimeout(() => reject(new Failure(`limner serve printed no URL within 60 s:\n${serverOutput}`)), 60_000);
     server.stdout.on('data', (chunk) => {
@@ -79,12 +85,15 @@ async function previewBytes(page) {
   });
 }
 
-// Waits until the preview shows the last level of a generation newer than `after`.
+// Waits until the preview shows the last level of a generation newer than `after`; fails at
+// once when the page shows an error instead (an edit the server refused).
 async function waitForFinal(page, lastLevel, after) {
   await page.waitForFunction(([level, generation]) => {
     const img = document.getElementById('preview');
-    return img.dataset.level === String(level) && Number(img.dataset.generation) > generation && img.complete;
+    return !document.getElementById('error').hidden ||
+      (img.dataset.level === String(level) && Number(img.dataset.generation) > generation && img.complete);
   }, [lastLevel, after], { timeout: STEP_TIMEOUT_MS, polling: 50 });
+  await checkNoError(page, `waiting for a generation after ${after}`);
   return Number(await page.getAttribute('#preview', 'data-generation'));
 }
 
@@ -100,6 +109,137 @@ async function save(page, file, overwrite) {
   const text = await page.textContent('#save-result');
   check(await page.evaluate(() => document.getElementById('save-result').classList.contains('ok')), `Save failed: ${text}`);
   return text;
+}
+
+// Waits until the panel has a row for `pointer` (it is rebuilt when the schema changes).
+async function waitForRow(page, pointer) {
+  await page.waitForSelector(`.entry[data-entry="${pointer}"]`, { timeout: STEP_TIMEOUT_MS });
+}
+
+async function checkNoError(page, what) {
+  if (await page.locator('#error').isVisible()) throw new Failure(`${what}: the page shows an error: ${await page.textContent('#error')}`);
+}
+
+// Sets a slider to 80 % (or 20 %) of its range, as a drag would; returns the value sent (the
+// range input snaps to its step: the value the page sends is what it reads back).
+async function moveSlider(page, pointer, old) {
+  return page.locator(`input[type=range][data-path="${pointer}"]`).evaluate((input, before) => {
+    const lo = Number(input.min), hi = Number(input.max);
+    const wanted = Math.abs(before - (lo + 0.8 * (hi - lo))) > 0.1 * (hi - lo) ? lo + 0.8 * (hi - lo) : lo + 0.2 * (hi - lo);
+    input.value = String(wanted);
+    input.dispatchEvent(new Event('input', { bubbles: true }));
+    input.dispatchEvent(new Event('change', { bubbles: true }));
+    return Number(input.value);
+  }, old);
+}
+
+// A phong teapot's style and lights on a small sphere, so that its renders are quick; light 1's
+// intensity is animated.
+const PHONG_SCENE = {
+  render: { width: 160, height: 120, spp: 2, paper: '#f7f1e3' },
+  camera: { type: 'perspective', fov: 30, position: [2.3, 2.0, 4.0], look_at: [0, 0, 0] },
+  lights: [
+    { type: 'directional', direction: [0.45, -0.75, -0.5], color: '#fff4e0', intensity: 1.0 },
+    { type: 'ambient', color: '#c8d4ff', intensity: 0.18 },
+  ],
+  objects: [{ name: 'ball', mesh: 'builtin:sphere', style: 'porcelain' }],
+  styles: { porcelain: { look: 'phong', diffuse_color: '#b5532f', k_specular: 0.5, shininess: 25 } },
+  animation: { frames: [1, 2], tracks: [{ path: 'lights.1.intensity', keys: [[1, 0.18], [2, 0.3]] }] },
+};
+const LOOK = '/styles/porcelain/look';
+const LAYER_SLIDER = '/styles/porcelain/layers/0/k_diffuse';
+const LAYER_SPECULAR = '/styles/porcelain/layers/0/k_specular';
+
+// Kind switches (a style's look, a light's type, set or reset) replace the object by the new kind, the page
+// edits the layers the server wrote out, and an error marks the control it names.
+async function switchKinds(limner) {
+  const sceneFile = path.join(folder, 'phong.json');
+  fs.writeFileSync(sceneFile, JSON.stringify(PHONG_SCENE, null, 2));
+  const { source, url } = await startServer(limner, folder, [sceneFile]);
+  log(`limner serve: ${source} at ${url}`);
+  const initial = await api(url, '/api/scene');
+  const lastLevel = initial.levels.length - 1;
+  const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+  const pageErrors = [];
+  page.on('pageerror', (error) => pageErrors.push(error.message));
+  const posted = [];  // the documents the page sends
+  page.on('request', (request) => {
+    if (request.method() === 'POST' && new URL(request.url()).pathname === '/api/scene') posted.push(JSON.parse(request.postData()).document);
+  });
+  await page.goto(url);
+  const generation0 = await waitForFinal(page, lastLevel, -1);
+  const phong = await previewBytes(page);
+
+  // An animated key says so; one no track sets does not.
+  const badge = page.locator('.entry[data-entry="/lights/1/intensity"] .badge.animated');
+  check(await badge.count() === 1, 'lights[1].intensity, set by animation track 0, has no "animated" badge');
+  check((await badge.getAttribute('title')).includes('track 0 (lights.1.intensity)'), 'the animated badge does not name its track');
+  check(await page.locator('.entry[data-entry="/lights/0/intensity"] .badge.animated').count() === 0,
+    'lights[0].intensity is marked animated');
+
+  // 1. look: phong → watercolor. The phong keys go; the server writes the default layers.
+  await page.selectOption(`select[data-path="${LOOK}"]`, 'watercolor');
+  const generation1 = await waitForFinal(page, lastLevel, generation0);
+  await checkNoError(page, 'look = watercolor');
+  const switched = await api(url, '/api/scene');
+  const style = switched.document.styles.porcelain;
+  check(JSON.stringify(Object.keys(style)) === '["look","layers"]' && style.look === 'watercolor' && Array.isArray(style.layers),
+    `after look = watercolor the style is ${JSON.stringify(style)}`);
+  await waitForRow(page, LAYER_SLIDER);
+  const watercolor = await previewBytes(page);
+  check(watercolor !== phong, 'the preview did not change after look = watercolor');
+  log(`look: phong → watercolor (generation ${generation1}), style keys ${Object.keys(style).join(', ')}`);
+
+  // 2. An edit of a layer the server wrote out: the page sends them as the server has them.
+  const old = getAt(switched.document, LAYER_SLIDER) ??
+    switched.schema.find((e) => e.path === LAYER_SLIDER).default;
+  const value = await moveSlider(page, LAYER_SLIDER, old);
+  const generation2 = await waitForFinal(page, lastLevel, generation1);
+  await checkNoError(page, `${LAYER_SLIDER} = ${value}`);
+  const sent = posted.at(-1).styles.porcelain.layers;
+  check(Array.isArray(sent) && sent.length === style.layers.length && sent[0].kind === style.layers[0].kind,
+    `the page sent layers ${JSON.stringify(sent)}`);
+  const edited = await api(url, '/api/scene');
+  check(Math.abs(getAt(edited.document, LAYER_SLIDER) - value) < 1e-9, `the server has ${LAYER_SLIDER} = ${getAt(edited.document, LAYER_SLIDER)}`);
+  check(await previewBytes(page) !== watercolor, `the preview did not change after ${LAYER_SLIDER}: ${old} → ${value}`);
+  log(`${LAYER_SLIDER}: ${old} → ${value} (generation ${generation2})`);
+
+  // 3. A light's type: directional → point drops its direction, keeps its colour.
+  await page.click('details[data-group="/lights/0"] > summary');  // a light's section starts closed
+  await page.selectOption('select[data-path="/lights/0/type"]', 'point');
+  await waitForFinal(page, lastLevel, generation2);
+  await checkNoError(page, 'lights[0].type = point');
+  const light = (await api(url, '/api/scene')).document.lights[0];
+  check(light.type === 'point' && !('direction' in light) && light.color === '#fff4e0', `after type = point the light is ${JSON.stringify(light)}`);
+  await waitForRow(page, '/lights/0/position');
+  log(`lights[0].type: directional → point (generation ${generation2 + 1}): ${JSON.stringify(light)}`);
+  // Its reset goes back to directional, which has no position.
+  await page.fill('input[data-path="/lights/0/position"][data-part="1"]', '3');
+  const positioned = await waitForFinal(page, lastLevel, generation2 + 1);
+  await page.click('[data-reset="/lights/0/type"]');
+  const generation3 = await waitForFinal(page, lastLevel, positioned);
+  const reset = (await api(url, '/api/scene')).document.lights[0];
+  check(!('type' in reset) && !('position' in reset) && reset.color === '#fff4e0', `after resetting its type the light is ${JSON.stringify(reset)}`);
+  log(`lights[0].type reset (generation ${generation3}): ${JSON.stringify(reset)}`);
+
+  // 4. A value the server refuses: the error names the key, and its row is marked until it is put right.
+  const box = `input[type=number][data-path="${LAYER_SPECULAR}"]`;
+  await page.fill(box, '5');
+  await page.waitForSelector('#error:not([hidden])', { timeout: STEP_TIMEOUT_MS });
+  const message = await page.textContent('#error');
+  check(message.includes('k_specular'), `the error does not name k_specular: ${message}`);
+  const marked = await page.$$eval('.invalid', (nodes) => nodes.map((n) => n.dataset.entry ?? n.dataset.group));
+  check(JSON.stringify(marked) === JSON.stringify([LAYER_SPECULAR]), `the error "${message}" marks ${JSON.stringify(marked)}`);
+  log(`refused: "${message}" marks ${marked}`);
+  await page.fill(box, '0.5');
+  await page.waitForSelector('#error', { state: 'hidden', timeout: STEP_TIMEOUT_MS });
+  const generation4 = await waitForFinal(page, lastLevel, generation3);
+  await checkNoError(page, `${LAYER_SPECULAR} = 0.5`);
+  check(await page.locator('.invalid').count() === 0, 'a row stays marked after the value was put right');
+  log(`put right: generation ${generation4}`);
+
+  check(pageErrors.length === 0, `the page threw: ${pageErrors.join('; ')}`);
+  await page.close();
 }
 
 async function main() {
@@ -150,17 +290,8 @@ async function main() {
   log(`paint picker: ${swatches} swatches, ${current} highlighted`);
 
   // 3. Move the slider: a new generation with different pixels.
-  const slider = page.locator(`input[type=range][data-path="${SLIDER}"]`);
-  const lo = sliderEntry.slider_min, hi = sliderEntry.slider_max;
   const old = getAt(initial.document, SLIDER) ?? sliderEntry.default;
-  const wanted = Math.abs(old - (lo + 0.8 * (hi - lo))) > 0.1 * (hi - lo) ? lo + 0.8 * (hi - lo) : lo + 0.2 * (hi - lo);
-  // The range input snaps to its step: the value the page sends is what it reads back.
-  const value = await slider.evaluate((input, v) => {
-    input.value = String(v);
-    input.dispatchEvent(new Event('input', { bubbles: true }));
-    input.dispatchEvent(new Event('change', { bubbles: true }));
-    return Number(input.value);
-  }, wanted);
+  const value = await moveSlider(page, SLIDER, old);
   check(Math.abs(value - old) > 1e-9, `the slider did not move (${old} → ${value})`);
   const generation1 = await waitForFinal(page, lastLevel, generation0);
   const after = await previewBytes(page);
@@ -214,23 +345,26 @@ async function main() {
   check(pageErrors.length === 0, `the page threw: ${pageErrors.join('; ')}`);
   const errorBar = await page.locator('#error').isVisible();
   check(!errorBar, `the page shows an error: ${await page.textContent('#error')}`);
+  await page.close();
+
+  await switchKinds(path.resolve(limner));
 }
 
 let failed = false;
 try {
   await main();
-  log('PASS: limner serve in Chromium tunes, renders, resets, orbits and saves');
+  log('PASS: limner serve in Chromium tunes, renders, resets, orbits, saves, switches kinds and marks errors');
 } catch (error) {
   failed = true;
   console.error(`FAIL: ${error instanceof Failure ? error.message : error.stack}`);
   if (serverOutput) console.error(`server output (last 4000 characters):\n${serverOutput.slice(-4000)}`);
 } finally {
   if (browser) await Promise.race([browser.close().catch(() => {}), new Promise((r) => setTimeout(r, 10_000))]);
-  if (server && server.exitCode === null && server.signalCode === null) {
+  await Promise.all(servers.filter(running).map((server) => {
     const exited = new Promise((r) => server.once('exit', r));
     server.kill('SIGTERM');
-    await Promise.race([exited, new Promise((r) => setTimeout(r, 5000))]);
-  }
+    return Promise.race([exited, new Promise((r) => setTimeout(r, 5000))]);
+  }));
   cleanUp();
 }
 process.exit(failed ? 1 : 0);

@@ -286,7 +286,7 @@ std::vector<LightDesc> default_lights() {
   // not recorded, as they are no key of the scene being read.
   ParameterRecorder not_the_scene;
   const ScopedParameterRecording not_recorded(not_the_scene);
-  const auto document = JsonDocument::from_json(Json{{"lights", default_lights_json()}}, "default lights");
+  const auto document = JsonDocument::from_json(Json::object({{"lights", default_lights_json()}}), "default lights");
   std::vector<LightDesc> lights;
   for (const Parameters& light : Parameters(document, JsonPointer()).child_array("lights")) lights.push_back(read_light(light));
   return lights;

@@ -58,9 +58,24 @@ TEST(SceneLoader, CameraAndLights) {
 
 TEST(SceneLoader, DefaultsFrameTheObjectAndAddLights) {
   const SceneDesc scene = scene_from_json(one_object(R"(, "transform": {"translate": [10, 0, 0]})"));
-  EXPECT_EQ(scene.lights.size(), default_lights().size());
+  // A key light from above and an ambient fill.
+  ASSERT_EQ(scene.lights.size(), 2u);
+  EXPECT_EQ(scene.lights[0].type, LightType::Directional);
+  EXPECT_NEAR(scene.lights[0].direction.norm(), 1.0f, 1e-6f);
+  EXPECT_LT(scene.lights[0].direction.y(), 0.0f);
+  EXPECT_EQ(scene.lights[1].type, LightType::Ambient);
   // The automatic camera looks at the object's centre.
   EXPECT_NEAR(scene.camera.look_at.x(), 10.0f, 1e-3f);
+  // Written out as JSON (as the preview server does), they are the same lights.
+  const SceneDesc written = scene_from_json(one_object("", ", \"lights\": " + default_lights_json().dump()));
+  ASSERT_EQ(written.lights.size(), scene.lights.size());
+  for (size_t i = 0; i < scene.lights.size(); ++i) {
+    EXPECT_EQ(written.lights[i].type, scene.lights[i].type) << i;
+    EXPECT_EQ(written.lights[i].name, scene.lights[i].name) << i;
+    EXPECT_EQ(written.lights[i].direction, scene.lights[i].direction) << i;
+    EXPECT_TRUE((written.lights[i].color == scene.lights[i].color).all()) << i;
+    EXPECT_EQ(written.lights[i].intensity, scene.lights[i].intensity) << i;
+  }
 }
 
 TEST(SceneLoader, OverridesApplyBeforeChecks) {

@@ -35,8 +35,16 @@ void send_error(httplib::Response& response, int status, const std::string& mess
 
 std::string location_text(const SourceLocation& where) {
   // An edited document exists only as the server's own printout of it, so its
-  // lines and columns would point into text the user never saw: the path alone.
-  if (where.file.ends_with(kEditedDocumentSuffix) && !where.path.empty()) return where.file + " (" + where.path + ")";
+  // lines and columns would point into text the user never saw: the path
+  // alone. (A track's value names its track after the document's location.)
+  const size_t edited = where.file.find(kEditedDocumentSuffix);
+  if (edited != std::string::npos) {
+    const size_t after = edited + kEditedDocumentSuffix.size();
+    size_t rest = after;
+    while (rest < where.file.size() && (where.file[rest] == ':' || std::isdigit((unsigned char)where.file[rest]))) ++rest;
+    const std::string file = where.file.substr(0, after) + where.file.substr(rest);
+    return where.path.empty() ? file : file + " (" + where.path + ")";
+  }
   std::string text = where.str();
   if (!where.path.empty()) text += (text.empty() ? "" : " ") + std::string("(") + where.path + ")";
   return text;
@@ -101,13 +109,13 @@ bool unknown_keys(const OrderedJson& body, std::initializer_list<const char*> kn
 // A non-negative integer query parameter; false (and a 400) when malformed.
 bool query_number(const httplib::Request& request, httplib::Response& response, const char* name, uint64_t& value) {
   if (!request.has_param(name)) {
-    send_error(response, 400, std::string("missing query parameter ") + name);
+    send_error(response, 400, std::string("missing query parameter ") + name, name);
     return false;
   }
   const std::string text = request.get_param_value(name);
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (text.empty() || error != std::errc() || end != text.data() + text.size()) {
-    send_error(response, 400, std::string(name) + " must be a non-negative integer, got \"" + text + "\"");
+    send_error(response, 400, std::string(name) + " must be a non-negative integer, got \"" + text + "\"", name);
     return false;
   }
   return true;

@@ -71,8 +71,8 @@ SourceLocation request_part(const std::string& part) {
 //   phong style, whose look the page can switch.
 OrderedJson with_editable_defaults(OrderedJson document) {
   if (!document.is_object()) return document;
-  if (!document.contains("lights") && !document.contains("import"))
-    document["lights"] = OrderedJson::parse(default_lights_json().dump());
+  const bool no_lights = !document.contains("lights") || (document["lights"].is_array() && document["lights"].empty());
+  if (no_lights && !document.contains("import")) document["lights"] = OrderedJson::parse(default_lights_json().dump());
   if (document.contains("objects") && document["objects"].is_array() &&
       (!document.contains("styles") || document["styles"].is_object())) {
     std::string name = "default";
@@ -104,6 +104,7 @@ PreviewSource preview_source_for_file(const fs::path& file) {
     const OrderedJson original = OrderedJson::parse(text);
     const OrderedJson editable = with_editable_defaults(original);
     source.document_text = editable == original ? text : pretty(editable);
+    if (editable != original) source.file_text = text;
   } else {
     // The file by its name, relative to the folder the scene is saved in, so
     // the saved scene still finds it on another machine or a farm.
@@ -159,6 +160,10 @@ PreviewSession::PreviewSession(PreviewSource source, PreviewSessionOptions optio
   std::string scratch = (fs::temp_directory_path() / "limner-serve-XXXXXX").string();
   if (!::mkdtemp(scratch.data())) throw_render_error("cannot make a temporary folder in " + fs::temp_directory_path().string());
   scratch_ = scratch;
+  // A scene that is wrong is reported against its own file's lines, not
+  // against the server's rewrite of it (loading twice costs little: what is
+  // prepared is cached).
+  if (!source.file_text.empty()) make_snapshot(source.file_text, label_, 1);
   snapshot_ = make_snapshot(source.document_text, label_, 1);
   generation_ = 1;
 }

@@ -36,6 +36,7 @@ inline constexpr std::string_view kEditedDocumentSuffix = " (as edited)";
 // Where the scene came from and where Save may write.
 struct PreviewSource {
   std::string document_text;     // the scene JSON, keys in the order to keep
+  std::string file_text;         // the file's own text when document_text rewrites it (errors point into it)
   std::string label;             // "teapot.json" or "builtin:demo", for errors and the page
   std::filesystem::path folder;  // every file read or written must be inside it
   std::string save_name;         // the name Save offers, relative to folder

@@ -339,6 +339,9 @@ TEST_F(PreviewServerTest, BadPreviewQueriesGet400) {
     EXPECT_EQ(result->status, 400) << path << " → " << result->body;
     EXPECT_TRUE(OrderedJson::parse(result->body, nullptr, false).is_object()) << result->body;
   }
+  const httplib::Result negative = client_->Get("/api/preview?generation=1&level=-1");
+  ASSERT_TRUE(negative);
+  EXPECT_EQ(OrderedJson::parse(negative->body)["location"], "level");
   // The answer names what was asked for, not a number it was clamped to.
   const httplib::Result huge = client_->Get("/api/preview?generation=1&level=18446744073709551615");
   ASSERT_TRUE(huge);
@@ -420,6 +423,19 @@ TEST_F(PreviewServerTest, ErrorsInAnEditedSceneNameTheKeyNotLinesOfAPrintout) {
   const OrderedJson answer = post_scene(edited, 400);
   const std::string location = answer["location"].get<std::string>();
   EXPECT_EQ(location, "scene.json (as edited) (render.spp)");
+}
+
+TEST_F(PreviewServerTest, ErrorsThroughATrackOrAboutTheWholeSceneNameNoLinesEither) {
+  OrderedJson edited = document();
+  edited["lights"][0] = OrderedJson::parse(R"({"type": "point", "position": [0, 3, 0]})");
+  edited["animation"] = OrderedJson::parse(
+      R"({"frames": [1, 2], "tracks": [{"path": "lights.0.direction", "keys": [[1, [0, -1, 0]], [2, [1, -1, 0]]]}]})");
+  const std::string through_track = post_scene(edited, 400)["location"].get<std::string>();
+  EXPECT_EQ(through_track.rfind("scene.json (as edited) (", 0), 0u) << through_track;
+  EXPECT_NE(through_track.find("lights[0].direction"), std::string::npos) << through_track;
+  EXPECT_EQ(through_track.find("(as edited):"), std::string::npos) << through_track;
+  const std::string whole = post_scene(OrderedJson::object(), 400)["location"].get<std::string>();
+  EXPECT_EQ(whole, "scene.json (as edited)");
 }
 
 TEST(PreviewServerLimits, OversizedBodiesAreRefused) {
@@ -703,6 +719,37 @@ TEST(PreviewSession, ARootAboveTheSceneWidensReadingButNotSaving) {
   options.read_root = root / "assets";
   EXPECT_THROW(PreviewSession(source, options), Error);
   fs::remove_all(root);
+}
+
+// A scene the server rewrites (here: no lights, so the default ones are
+// written out) is still reported against its own file's lines.
+TEST(PreviewSession, AWrongSceneIsReportedAtItsOwnLines) {
+  const fs::path folder = make_scratch_folder("own-lines");
+  std::ofstream(folder / "scene.json") << "{\n"
+                                          "  \"render\": {\"width\": 32, \"height\": 24},\n"
+                                          "  \"objects\": [{\"mesh\": \"builtin:cube\", \"style\": \"s\"}],\n"
+                                          "  \"styles\": {\n"
+                                          "    \"s\": {\"look\": \"phong\", \"k_specularr\": 0.5}\n"
+                                          "  }\n"
+                                          "}\n";
+  try {
+    PreviewSession session(preview_source_for_file(folder / "scene.json"));
+    ADD_FAILURE() << "the typo was accepted";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.where().file, "scene.json") << error.formatted();
+    EXPECT_EQ(error.where().line, 5) << error.formatted();
+  }
+  fs::remove_all(folder);
+}
+
+TEST(PreviewSession, AnEmptyLightListGetsTheDefaultLightsItRendersWith) {
+  const fs::path folder = make_scratch_folder("empty-lights");
+  OrderedJson scene = small_demo();
+  scene["lights"] = OrderedJson::array();
+  std::ofstream(folder / "scene.json") << scene.dump();
+  PreviewSession session(preview_source_for_file(folder / "scene.json"));
+  EXPECT_EQ(session.describe()["document"]["lights"], OrderedJson::parse(default_lights_json().dump()));
+  fs::remove_all(folder);
 }
 
 TEST(PreviewSession, ANewerEditCancelsAStaleRender) {

@@ -137,8 +137,10 @@ SourceLocation JsonDocument::locate(const JsonPointer& pointer) const {
       return where;
     }
     if (const auto position = positions_.find(key); position != positions_.end()) {
-      where.line = position->second.line;
-      where.column = position->second.column;
+      if (lines_in_locations_) {
+        where.line = position->second.line;
+        where.column = position->second.column;
+      }
       return where;
     }
     if (level.empty()) return where;
@@ -216,6 +218,16 @@ std::string JsonDocument::display_path(const JsonPointer& pointer) {
   return path;
 }
 
+std::vector<std::string> split_dotted_path(const std::string& path) {
+  std::vector<std::string> segments;
+  for (std::size_t start = 0;;) {
+    const std::size_t dot = path.find('.', start);
+    segments.push_back(path.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+    if (dot == std::string::npos) return segments;
+    start = dot + 1;
+  }
+}
+
 void apply_override(JsonDocument& document, const std::string& assignment) {
   const std::string origin = "--set " + assignment;
   const SourceLocation where{origin, 0, 0, ""};
@@ -225,14 +237,9 @@ void apply_override(JsonDocument& document, const std::string& assignment) {
   key.erase(0, key.find_first_not_of(" \t"));
   key.erase(key.find_last_not_of(" \t") + 1);
   if (key.empty()) throw_input_error(where, "the key before '=' is empty");
-  std::vector<std::string> segments;
-  for (std::size_t start = 0;;) {
-    const std::size_t dot = key.find('.', start);
-    segments.push_back(key.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
-    if (segments.back().empty()) throw_input_error(where, "the key '" + key + "' has an empty part");
-    if (dot == std::string::npos) break;
-    start = dot + 1;
-  }
+  const std::vector<std::string> segments = split_dotted_path(key);
+  if (std::find(segments.begin(), segments.end(), "") != segments.end())
+    throw_input_error(where, "the key '" + key + "' has an empty part");
 
   const std::string value_text = assignment.substr(equals + 1);
   Json value;

@@ -51,6 +51,10 @@ class JsonDocument {
   // override origin if the value came from --set. `path` is filled in the
   // dotted/indexed form "styles.wc.layers[1].paint".
   SourceLocation locate(const JsonPointer& pointer) const;
+  // For text the program printed itself (the preview server's copy of an
+  // edited scene): locations then name the file and the key but no line,
+  // which would point into text the user never saw.
+  void omit_lines_from_locations() { lines_in_locations_ = false; }
 
   // Records that the value at `pointer` (and below) was set by a --set
   // argument, so errors about it name that argument instead of the file.
@@ -73,10 +77,15 @@ class JsonDocument {
   std::string file_label_;
   std::filesystem::path directory_;
   std::filesystem::path confined_to_;  // empty: not confined
+  bool lines_in_locations_ = true;
   std::map<std::string, Position> positions_;   // JSON pointer string → position of the value
   std::map<std::string, std::string> overrides_;  // JSON pointer string → --set origin
   friend class JsonPositionScanner;
 };
+
+// "objects.0.transform.rotate" → {"objects", "0", "transform", "rotate"}: the
+// dotted paths of --set and animation tracks. Empty parts are kept.
+std::vector<std::string> split_dotted_path(const std::string& path);
 
 // Applies one `--set KEY=VALUE` override. KEY is a dotted path (numbers index
 // arrays: objects.1.transform.rotate); VALUE is JSON, or a bare string when it

@@ -13,7 +13,6 @@
 #include <mutex>
 #include <optional>
 #include <set>
-#include <sstream>
 
 namespace limner {
 
@@ -370,13 +369,6 @@ void mark_kind_switches(std::vector<Json>& entries, const Reading& reading, cons
 // A track writes its value into the document at the frame the preview shows,
 // over whatever the key holds, so an edit of an animated key shows nothing.
 
-std::vector<std::string> segments_of(const std::string& dotted) {
-  std::vector<std::string> segments;
-  std::stringstream stream(dotted);
-  for (std::string segment; std::getline(stream, segment, '.');) segments.push_back(segment);
-  return segments;
-}
-
 bool starts_with(const std::vector<std::string>& tokens, const std::vector<std::string>& prefix) {
   return prefix.size() <= tokens.size() && std::equal(prefix.begin(), prefix.end(), tokens.begin());
 }
@@ -388,7 +380,7 @@ bool starts_with(const std::vector<std::string>& tokens, const std::vector<std::
 void mark_animated(std::vector<Json>& entries, const JsonDocument& document) {
   const Animation animation = read_animation(std::make_shared<JsonDocument>(document));
   std::vector<std::vector<std::string>> tracks;
-  for (const AnimationTrack& track : animation.tracks) tracks.push_back(segments_of(track.path));
+  for (const AnimationTrack& track : animation.tracks) tracks.push_back(split_dotted_path(track.path));
   for (Json& entry : entries) {
     const std::vector<std::string> tokens = tokens_of(JsonPointer(entry["path"].get<std::string>()));
     Json indices = Json::array();

@@ -34,17 +34,6 @@ void send_error(httplib::Response& response, int status, const std::string& mess
 }
 
 std::string location_text(const SourceLocation& where) {
-  // An edited document exists only as the server's own printout of it, so its
-  // lines and columns would point into text the user never saw: the path
-  // alone. (A track's value names its track after the document's location.)
-  const size_t edited = where.file.find(kEditedDocumentSuffix);
-  if (edited != std::string::npos) {
-    const size_t after = edited + kEditedDocumentSuffix.size();
-    size_t rest = after;
-    while (rest < where.file.size() && (where.file[rest] == ':' || std::isdigit((unsigned char)where.file[rest]))) ++rest;
-    const std::string file = where.file.substr(0, after) + where.file.substr(rest);
-    return where.path.empty() ? file : file + " (" + where.path + ")";
-  }
   std::string text = where.str();
   if (!where.path.empty()) text += (text.empty() ? "" : " ") + std::string("(") + where.path + ")";
   return text;

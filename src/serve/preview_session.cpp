@@ -163,7 +163,7 @@ PreviewSession::PreviewSession(PreviewSource source, PreviewSessionOptions optio
   // A scene that is wrong is reported against its own file's lines, not
   // against the server's rewrite of it (loading twice costs little: what is
   // prepared is cached).
-  if (!source.file_text.empty()) make_snapshot(source.file_text, label_, 1);
+  if (!source.file_text.empty()) load_snapshot(source.file_text, label_, false);
   snapshot_ = make_snapshot(source.document_text, label_, 1);
   generation_ = 1;
 }
@@ -173,13 +173,12 @@ PreviewSession::~PreviewSession() {
   fs::remove_all(scratch_, error);
 }
 
-std::shared_ptr<PreviewSession::Snapshot> PreviewSession::make_snapshot(const std::string& text,
-                                                                        const std::string& label,
-                                                                        uint64_t generation) const {
+std::shared_ptr<PreviewSession::Snapshot> PreviewSession::load_snapshot(const std::string& text,
+                                                                        const std::string& label, bool printed) const {
   auto snapshot = std::make_shared<Snapshot>();
-  snapshot->generation = generation;
   snapshot->text = text;
   snapshot->base = JsonDocument::parse_text(text, label, folder_);
+  if (printed) snapshot->base->omit_lines_from_locations();
   snapshot->base->confine_files_to(read_root_);
   // Exactly what `limner render` does for a still: the animation's first frame.
   const Animation animation = read_scene_animation(*snapshot->base);
@@ -187,6 +186,14 @@ std::shared_ptr<PreviewSession::Snapshot> PreviewSession::make_snapshot(const st
       load_scene_document(std::make_shared<JsonDocument>(*snapshot->base), {}, double(animation.first_frame)));
   snapshot->render_scene = std::make_unique<RenderScene>(*snapshot->scene);
   snapshot->sample_frame = animation.sample_frame(animation.first_frame);
+  return snapshot;
+}
+
+std::shared_ptr<PreviewSession::Snapshot> PreviewSession::make_snapshot(const std::string& text,
+                                                                        const std::string& label,
+                                                                        uint64_t generation, bool printed) const {
+  std::shared_ptr<Snapshot> snapshot = load_snapshot(text, label, printed);
+  snapshot->generation = generation;
   const RenderSettings& settings = snapshot->scene->render;
   snapshot->levels = preview_levels(settings.width, settings.height, settings.spp, options_.max_preview_size);
 
@@ -229,7 +236,7 @@ OrderedJson PreviewSession::update(const OrderedJson& document) {
   // Loaded outside the lock: a slow load (new geometry) must not block previews of the current scene.
   std::shared_ptr<Snapshot> next;
   try {
-    next = make_snapshot(pretty(with_editable_defaults(document)), label_ + std::string(kEditedDocumentSuffix), 0);
+    next = make_snapshot(pretty(with_editable_defaults(document)), label_ + " (as edited)", 0, /*printed=*/true);
   } catch (const nlohmann::json::exception& error) {
     // A reader that met a value of an unexpected type before checking it.
     throw_input_error(request_part("document"), std::string("the scene has a value of the wrong type: ") + error.what());

@@ -18,7 +18,6 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
-#include <string_view>
 
 namespace limner {
 
@@ -29,9 +28,6 @@ struct PreviewSessionOptions {
   // --root); empty: the scene's own folder. Save writes into the scene's folder either way.
   std::filesystem::path read_root;
 };
-
-// Error locations in an edited document name the source with this after it.
-inline constexpr std::string_view kEditedDocumentSuffix = " (as edited)";
 
 // Where the scene came from and where Save may write.
 struct PreviewSource {
@@ -107,8 +103,13 @@ class PreviewSession {
 
  private:
   struct Snapshot;
-  // `label` names the text in error locations.
-  std::shared_ptr<Snapshot> make_snapshot(const std::string& text, const std::string& label, uint64_t generation) const;
+  // The scene loaded from `text` as `limner render` loads it, without levels,
+  // views or description. `label` names the text in error locations;
+  // `printed` text is the server's own (an edit), so its locations give no lines.
+  std::shared_ptr<Snapshot> load_snapshot(const std::string& text, const std::string& label, bool printed) const;
+  // A loaded scene with everything the page is told about it.
+  std::shared_ptr<Snapshot> make_snapshot(const std::string& text, const std::string& label, uint64_t generation,
+                                          bool printed = false) const;
   nlohmann::ordered_json describe_snapshot(const Snapshot& snapshot, nlohmann::ordered_json document,
                                            nlohmann::ordered_json views) const;
   std::shared_ptr<const Snapshot> current() const;

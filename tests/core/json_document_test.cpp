@@ -184,6 +184,25 @@ TEST(JsonDocument, ParsesFilesRelativeToTheirFolder) {
   std::filesystem::remove_all(folder);
 }
 
+TEST(JsonDocument, PrintedTextIsLocatedByPathOnly) {
+  const auto document = scene();
+  document->omit_lines_from_locations();
+  const SourceLocation width = document->locate(JsonPointer("/render/width"));
+  EXPECT_EQ(width.line, 0);
+  EXPECT_EQ(width.column, 0);
+  EXPECT_EQ(width.path, "render.width");
+  const JsonDocument copy(*document);  // the loader reads copies
+  EXPECT_EQ(copy.locate(JsonPointer("/render/width")).line, 0);
+  EXPECT_EQ(copy.keys_in_file_order(JsonPointer("")), document->keys_in_file_order(JsonPointer("")));
+}
+
+TEST(JsonDocument, SplitsDottedPaths) {
+  EXPECT_EQ(split_dotted_path("objects.0.transform.rotate"),
+            (std::vector<std::string>{"objects", "0", "transform", "rotate"}));
+  EXPECT_EQ(split_dotted_path("render"), (std::vector<std::string>{"render"}));
+  EXPECT_EQ(split_dotted_path("a..b"), (std::vector<std::string>{"a", "", "b"}));
+}
+
 TEST(JsonDocument, DisplayPathUsesDotsAndBrackets) {
   EXPECT_EQ(JsonDocument::display_path(JsonPointer("/styles/wc/layers/1/paint")), "styles.wc.layers[1].paint");
   EXPECT_EQ(JsonDocument::display_path(JsonPointer("/objects/0")), "objects[0]");

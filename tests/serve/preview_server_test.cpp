@@ -53,6 +53,16 @@ OrderedJson small_demo() {
   return scene;
 }
 
+// The small demo with a full level that takes seconds (640×480 at 64 spp),
+// for renders that must still be running when something cancels them.
+OrderedJson slow_demo() {
+  OrderedJson scene = small_demo();
+  scene["render"]["width"] = 640;
+  scene["render"]["height"] = 480;
+  scene["render"]["spp"] = 64;
+  return scene;
+}
+
 struct Pixels {
   int width = 0, height = 0, channels = 0;
   std::vector<unsigned char> values;
@@ -754,10 +764,7 @@ TEST(PreviewSession, AnEmptyLightListGetsTheDefaultLightsItRendersWith) {
 
 TEST(PreviewSession, ANewerEditCancelsAStaleRender) {
   const fs::path folder = make_scratch_folder("cancel");
-  OrderedJson scene = small_demo();
-  scene["render"]["width"] = 640;
-  scene["render"]["height"] = 480;
-  scene["render"]["spp"] = 64;  // seconds of work at full size
+  OrderedJson scene = slow_demo();
   std::ofstream(folder / "scene.json") << scene.dump();
   PreviewSession session(preview_source_for_file(folder / "scene.json"));
   const auto start = std::chrono::steady_clock::now();
@@ -778,11 +785,7 @@ TEST(PreviewSession, ANewerEditCancelsAStaleRender) {
 TEST(PreviewSession, ANewerRequestCancelsAnOlderRender) {
   // The page switches views: the full level of the old view is not wanted any more.
   const fs::path folder = make_scratch_folder("supersede");
-  OrderedJson scene = small_demo();
-  scene["render"]["width"] = 640;
-  scene["render"]["height"] = 480;
-  scene["render"]["spp"] = 64;
-  std::ofstream(folder / "scene.json") << scene.dump();
+  std::ofstream(folder / "scene.json") << slow_demo().dump();
   PreviewSession session(preview_source_for_file(folder / "scene.json"));
   auto render = std::async(std::launch::async, [&] { return session.render(1, 3, "color"); });
   std::this_thread::sleep_for(std::chrono::milliseconds(150));

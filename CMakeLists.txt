@@ -8,6 +8,11 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# A compiler cache, where one is installed, makes rebuilds in other checkouts cheap.
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
 
 find_package(embree 3 REQUIRED)
 # Debian's OpenSubdivConfig.cmake names static libraries the package does not
@@ -41,7 +46,6 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
-find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
@@ -80,7 +84,6 @@ add_custom_command(OUTPUT ${LIMNER_WEB_ASSETS_CPP}
 list(APPEND LIMNER_SOURCES ${LIMNER_WEB_ASSETS_CPP})
 add_library(limner_lib STATIC ${LIMNER_SOURCES})
 target_include_directories(limner_lib PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_compile_definitions(limner_lib PUBLIC LIMNER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_compile_options(limner_lib PRIVATE -Wall -Wextra)
 target_link_libraries(limner_lib PUBLIC
   embree OpenSubdiv::osdCPU TinyGLTF::TinyGLTF assimp::assimp OpenImageIO::OpenImageIO
@@ -93,11 +96,13 @@ set_target_properties(limner PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_
 
 enable_testing()
 file(GLOB_RECURSE LIMNER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*_test.cpp)
-add_executable(limner_tests ${LIMNER_TEST_SOURCES})
+add_executable(limner_tests ${LIMNER_TEST_SOURCES} ${CMAKE_SOURCE_DIR}/tests/support/test_paths.cpp)
 target_link_libraries(limner_tests PRIVATE limner_lib GTest::gtest GTest::gtest_main)
 target_include_directories(limner_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-target_compile_definitions(limner_tests PRIVATE
-  LIMNER_BINARY="$<TARGET_FILE:limner>" LIMNER_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+# Only test_paths.cpp sees the build's paths, so the other test files compile
+# the same in every checkout.
+set_source_files_properties(${CMAKE_SOURCE_DIR}/tests/support/test_paths.cpp PROPERTIES COMPILE_DEFINITIONS
+  "LIMNER_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\";LIMNER_BINARY=\"$<TARGET_FILE:limner>\"")
 add_dependencies(limner_tests limner)
 include(GoogleTest)
 gtest_discover_tests(limner_tests DISCOVERY_TIMEOUT 60)
@@ -117,4 +122,5 @@ foreach(source ${LIMNER_BENCH_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(limner_bench_${name} ${source})
   target_link_libraries(limner_bench_${name} PRIVATE limner_lib)
+  target_compile_definitions(limner_bench_${name} PRIVATE LIMNER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endforeach()

@@ -10,7 +10,7 @@ packages=(
   build-essential cmake pkg-config git
   libembree-dev libosd-dev libtinygltf-dev libassimp-dev libopenimageio-dev openimageio-tools
   libtbb-dev libeigen3-dev nlohmann-json3-dev libcli11-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev
   ffmpeg libcpp-httplib-dev
   slurm-wlm munge
   chromium

@@ -1,5 +1,6 @@
 // Every bad input of the painterly look is a BadInput error at its place in
 // the scene file, naming what is wrong; the command line exits with 2.
+#include "support/test_paths.h"
 #include "render/render_scene.h"
 #include "support/test_scene.h"
 
@@ -170,7 +171,7 @@ TEST(PainterlyErrors, CommandLineExitsWithTwoNamingTheBrush) {
   "objects": [{"mesh": "builtin:sphere", "style": "paint"}],
   "styles": {"paint": {"look": "painterly", "strokes": {"brushes": ["my_missing_brush.tif"]}}}
 })";
-  const std::string command = std::string(LIMNER_BINARY) + " render " + (folder / "scene.json").string() + " -o " +
+  const std::string command = testing::limner_binary() + " render " + (folder / "scene.json").string() + " -o " +
                               (folder / "out.png").string() + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   ASSERT_NE(pipe, nullptr);

@@ -1,6 +1,7 @@
 // Paints: Curtis' built-in table against the shared reference file, the
 // over-white/over-black inversion (Curtis et al. 1997 §5), the scene's paint
 // values and the swatch chart's documented layout.
+#include "support/test_paths.h"
 #include "pigment/paint.h"
 
 #include "core/json_document.h"
@@ -46,8 +47,7 @@ void expect_rgb_relative(const Rgb& actual, const Rgb& expected, double relative
 // ---- built-in table ----
 
 TEST(BuiltinPaints, MatchCurtisReferenceFile) {
-  const std::filesystem::path file = LIMNER_SHARED_DIR "/reference/curtis_pigments.json";
-  if (!std::filesystem::exists(file)) GTEST_SKIP() << "reference file " << file << " is absent";
+  const std::filesystem::path file = testing::source_dir() / "tests/data/curtis_pigments.json";
   std::ifstream stream(file);
   const nlohmann::json reference = nlohmann::json::parse(stream);
   const nlohmann::json& pigments = reference.at("pigments");

@@ -2,6 +2,7 @@
 // the reader's own defaults and limits, a description and a usable slider;
 // absent optional objects are opened up; the default watercolor layers can
 // be made explicit without changing a pixel.
+#include "support/test_paths.h"
 #include "serve/parameter_schema.h"
 
 #include "core/parameter_recorder.h"
@@ -23,7 +24,7 @@ namespace fs = std::filesystem;
 
 std::vector<fs::path> example_scenes() {
   std::vector<fs::path> scenes;
-  for (const auto& file : fs::recursive_directory_iterator(fs::path(LIMNER_SOURCE_DIR) / "examples"))
+  for (const auto& file : fs::recursive_directory_iterator(testing::source_dir() / "examples"))
     if (file.is_regular_file() && file.path().extension() == ".json") scenes.push_back(file.path());
   std::sort(scenes.begin(), scenes.end());
   return scenes;
@@ -202,7 +203,7 @@ TEST(ParameterSchema, AbsentOptionalObjectsAreOpenedUp) {
   // A transform (a matrix is one raw value) and, in a scene without one, the camera.
   EXPECT_NE(entry_at(schema, "/objects/0/transform/rotate"), nullptr);
   const Json transforms =
-      build_parameter_schema(read_scene_document(fs::path(LIMNER_SOURCE_DIR) / "examples/basics/transforms.json"));
+      build_parameter_schema(read_scene_document(testing::source_dir() / "examples/basics/transforms.json"));
   const Json* matrix = entry_at(transforms, "/objects/2/transform");
   ASSERT_NE(matrix, nullptr);
   EXPECT_EQ((*matrix)["type"], "json");
@@ -276,7 +277,7 @@ std::vector<std::string> strings_of(const Json& array) { return array.get<std::v
 // A choice that decides which keys its object holds names the keys every
 // choice accepts; a phong style switched to watercolor keeps only its look.
 TEST(ParameterSchema, KindSwitchingChoicesNameTheKeysEveryKindAccepts) {
-  const auto phong = read_scene_document(fs::path(LIMNER_SOURCE_DIR) / "examples/basics/teapot-phong.json");
+  const auto phong = read_scene_document(testing::source_dir() / "examples/basics/teapot-phong.json");
   const Json schema = build_parameter_schema(phong);
   const Json* look = entry_at(schema, "/styles/porcelain/look");
   ASSERT_NE(look, nullptr);
@@ -349,7 +350,7 @@ TEST(ParameterSchema, AKindSwitchKeepingTheCommonKeysLoads) {
 // A key an animation track sets at the frame shown says so, with the track.
 TEST(ParameterSchema, KeysAnAnimationTrackSetsAreMarked) {
   const Json turntable = build_parameter_schema(
-      read_scene_document(fs::path(LIMNER_SOURCE_DIR) / "examples/animation/turntable-watercolor.json"));
+      read_scene_document(testing::source_dir() / "examples/animation/turntable-watercolor.json"));
   auto tracks_of = [](const Json& schema, const std::string& path) {
     const Json* entry = entry_at(schema, path);
     EXPECT_NE(entry, nullptr) << path;
@@ -420,7 +421,7 @@ void expect_same_pixels(const ImageBuffer& a, const ImageBuffer& b, const std::s
 TEST(ParameterSchema, WritingTheDefaultsOutChangesNoPixel) {
   std::vector<std::pair<std::string, std::shared_ptr<JsonDocument>>> scenes = {{"demo", demo_scene_document()}};
   for (const char* example : {"watercolor/fig06-brush-layer.json", "painterly/pigments.json", "basics/lights.json"})
-    scenes.emplace_back(example, read_scene_document(fs::path(LIMNER_SOURCE_DIR) / "examples" / example));
+    scenes.emplace_back(example, read_scene_document(testing::source_dir() / "examples" / example));
   for (const auto& [name, document] : scenes) {
     const Json schema = build_parameter_schema(document);
     auto filled = std::make_shared<JsonDocument>(*document);

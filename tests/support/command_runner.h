@@ -2,6 +2,8 @@
 // stdout and stderr together, and the exit code.
 #pragma once
 
+#include "support/test_paths.h"
+
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -28,7 +30,7 @@ inline CommandResult run_shell(const std::string& command_line) {
 
 // `environment` goes before the command, e.g. "SLURM_ARRAY_TASK_ID=2".
 inline CommandResult run_limner(const std::string& arguments, const std::string& environment = "") {
-  return run_shell(environment + (environment.empty() ? "" : " ") + LIMNER_BINARY + " " + arguments);
+  return run_shell(environment + (environment.empty() ? "" : " ") + limner_binary() + " " + arguments);
 }
 
 }  // namespace limner::testing

@@ -1,4 +1,5 @@
 // Improved Perlin noise against Perlin's reference values and its invariants.
+#include "support/test_paths.h"
 #include "texture/perlin_noise.h"
 
 #include <gtest/gtest.h>
@@ -15,8 +16,7 @@ namespace {
 constexpr double kReferenceTolerance = 1e-12;
 
 TEST(PerlinNoise, MatchesReferenceFile) {
-  const std::filesystem::path file = std::filesystem::path(LIMNER_SHARED_DIR) / "reference/perlin_improved.json";
-  if (!std::filesystem::exists(file)) GTEST_SKIP() << "reference file absent: " << file;
+  const std::filesystem::path file = testing::source_dir() / "tests/data/perlin_improved.json";
   std::ifstream stream(file);
   const nlohmann::json document = nlohmann::json::parse(stream);
   const auto& values = document.at("values");

@@ -176,7 +176,7 @@ TEST(SlurmFarm, TwelveFramesInChunksOfFourComeBackWhole) {
       "animation": {"frames": [1, 12], "tracks": [
         {"path": "objects.0.transform.rotate", "keys": [[1, [0, 0, 0]], [13, [0, 90, 0]]]}]}})";
     const CommandResult submitted =
-        run_shell(testing::limner_binary() + " submit slurm " + scene.string() + " --frames 1-12 --chunk 4 --size 32x24 --spp 1 -o " +
+        run_shell(limner::testing::limner_binary() + " submit slurm " + scene.string() + " --frames 1-12 --chunk 4 --size 32x24 --spp 1 -o " +
                   (folder / "out/spin.####.png").string());
     ASSERT_EQ(submitted.exit_code, 0) << submitted.output << slurm.logs();
     const std::string job = submitted.output.substr(0, submitted.output.find('\n'));

@@ -171,7 +171,7 @@ TEST(PainterlyErrors, CommandLineExitsWithTwoNamingTheBrush) {
   "objects": [{"mesh": "builtin:sphere", "style": "paint"}],
   "styles": {"paint": {"look": "painterly", "strokes": {"brushes": ["my_missing_brush.tif"]}}}
 })";
-  const std::string command = testing::limner_binary() + " render " + (folder / "scene.json").string() + " -o " +
+  const std::string command = limner::testing::limner_binary() + " render " + (folder / "scene.json").string() + " -o " +
                               (folder / "out.png").string() + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   ASSERT_NE(pipe, nullptr);

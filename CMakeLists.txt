@@ -24,23 +24,13 @@ set_target_properties(OpenSubdiv::osdCPU PROPERTIES IMPORTED_LOCATION ${OSD_CPU_
   INTERFACE_INCLUDE_DIRECTORIES ${OSD_INCLUDE_DIR})
 find_package(TinyGLTF REQUIRED)
 find_package(assimp REQUIRED)
-find_package(OpenImageIO REQUIRED)
-# Debian's OpenImageIO target lists /usr/include/opencv4 even without OpenCV
-# installed; drop include folders that do not exist.
-foreach(target OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
-  if(TARGET ${target})
-    get_target_property(dirs ${target} INTERFACE_INCLUDE_DIRECTORIES)
-    if(dirs)
-      set(existing "")
-      foreach(dir ${dirs})
-        if(EXISTS "${dir}")
-          list(APPEND existing "${dir}")
-        endif()
-      endforeach()
-      set_target_properties(${target} PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${existing}")
-    endif()
-  endif()
-endforeach()
+# Images are read and written through the format libraries themselves, not
+# OpenImageIO: Debian's OpenImageIO loads about 240 more shared libraries
+# (OpenCV, GDAL, FFmpeg, …), which cost every run of limner about half a second.
+find_package(OpenEXR 3 REQUIRED CONFIG)
+find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
+find_package(TIFF 4.5 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)
@@ -86,12 +76,14 @@ add_library(limner_lib STATIC ${LIMNER_SOURCES})
 target_include_directories(limner_lib PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_options(limner_lib PRIVATE -Wall -Wextra)
 target_link_libraries(limner_lib PUBLIC
-  embree OpenSubdiv::osdCPU TinyGLTF::TinyGLTF assimp::assimp OpenImageIO::OpenImageIO
+  embree OpenSubdiv::osdCPU TinyGLTF::TinyGLTF assimp::assimp
+  OpenEXR::OpenEXR PNG::PNG JPEG::JPEG TIFF::TIFF
   TBB::tbb Eigen3::Eigen nlohmann_json::nlohmann_json PkgConfig::HTTPLIB Threads::Threads)
 
 file(GLOB LIMNER_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cpp)
 add_executable(limner ${LIMNER_APP_SOURCES})
 target_link_libraries(limner PRIVATE limner_lib CLI11::CLI11)
+target_compile_definitions(limner PRIVATE LIMNER_VERSION="${PROJECT_VERSION}")
 set_target_properties(limner PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 enable_testing()

@@ -8,7 +8,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 packages=(
   build-essential cmake pkg-config git
-  libembree-dev libosd-dev libtinygltf-dev libassimp-dev libopenimageio-dev openimageio-tools
+  libembree-dev libosd-dev libtinygltf-dev libassimp-dev
+  libopenexr-dev libpng-dev libjpeg62-turbo-dev libtiff-dev
+  openimageio-tools  # oiiotool, for scripts/frame-strip.sh only: limner does not link OpenImageIO
   libtbb-dev libeigen3-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev
   ffmpeg libcpp-httplib-dev

@@ -21,5 +21,5 @@ for s in "${sources[@]}"; do
   objects+=("$o")
 done
 g++ -o "$out/quick_test" "${objects[@]}" -lgtest -lgtest_main -lembree3 -losdCPU -ltinygltf -lassimp \
-  -lOpenImageIO -lOpenImageIO_Util -ltbb -lpthread
+  -lOpenEXR-3_1 -lIex-3_1 -lImath-3_1 -lpng16 -ljpeg -ltiff -lz -ltbb -lpthread
 "$out/quick_test" "$@"

@@ -8,6 +8,7 @@ int main(int argc, char** argv) {
       "limner paints 3D scenes: watercolor washes of Kubelka-Munk pigment layers (Lum & Ma 2001),\n"
       "oil/impressionist brush-stroke layers (Pal 2004), and Phong shading for reference.\n"};
   app.name("limner");
+  app.set_version_flag("--version", "limner " LIMNER_VERSION);
   app.require_subcommand(1);
   app.footer(
       "Examples:\n"

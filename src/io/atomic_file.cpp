@@ -2,9 +2,13 @@
 
 #include "core/error.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
+#include <cstring>
 #include <cstdint>
 #include <string>
 #include <system_error>
@@ -46,6 +50,35 @@ void AtomicOutputPath::commit() {
                 "cannot move the finished file into place: " + error.message());
   }
   committed_ = true;
+}
+
+void write_file_atomically(const std::filesystem::path& destination, std::span<const unsigned char> bytes,
+                           const std::string& what) {
+  AtomicOutputPath output(destination);
+  auto fail = [&](const std::string& reason) {
+    throw Error(ErrorKind::RenderFailure, SourceLocation{destination.string(), 0, 0, {}},
+                "cannot write " + what + ": " + reason);
+  };
+  const int descriptor = ::open(output.temporary().c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (descriptor < 0) fail(std::strerror(errno));
+  size_t written = 0;
+  int error = 0;
+  while (written < bytes.size() && !error) {
+    const ssize_t count = ::write(descriptor, bytes.data() + written, bytes.size() - written);
+    if (count < 0 && errno == EINTR) continue;
+    if (count < 0) error = errno;
+    else if (count == 0) error = EIO;  // no progress: never loop forever
+    else written += size_t(count);
+  }
+  if (!error && ::fdatasync(descriptor) != 0 && errno != EINVAL) error = errno;  // EINVAL: cannot be synced
+  struct stat status {};
+  if (!error && ::fstat(descriptor, &status) != 0) error = errno;
+  if (::close(descriptor) != 0 && !error) error = errno;
+  if (error) fail(std::strerror(error));
+  if (std::uintmax_t(status.st_size) != bytes.size())
+    fail("the file has " + std::to_string(status.st_size) + " bytes on disk instead of " +
+         std::to_string(bytes.size()));
+  output.commit();
 }
 
 }  // namespace limner

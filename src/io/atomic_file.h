@@ -7,6 +7,8 @@
 #pragma once
 
 #include <filesystem>
+#include <span>
+#include <string>
 
 namespace limner {
 
@@ -42,5 +44,15 @@ class AtomicOutputPath {
   std::filesystem::path temporary_;
   bool committed_ = false;
 };
+
+// A verified write of `bytes` as the whole new content of `destination`: into
+// a temporary next to it, every write() checked, flushed to the disk
+// (fdatasync), closed (a network file system may report an error only then), and
+// its size on disk compared with `bytes`; only then renamed over the
+// destination. Any failure (a full disk, a file size limit, an I/O error)
+// throws a RenderFailure at the destination, "cannot write WHAT: reason",
+// leaves an existing destination untouched and removes the temporary.
+void write_file_atomically(const std::filesystem::path& destination, std::span<const unsigned char> bytes,
+                           const std::string& what);
 
 }  // namespace limner

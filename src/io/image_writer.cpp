@@ -1,8 +1,11 @@
 #include "io/image_writer.h"
 
 #include "io/atomic_file.h"
+#include "io/exr_format.h"
+#include "io/jpeg_format.h"
+#include "io/png_format.h"
+#include "io/tiff_format.h"
 
-#include <OpenImageIO/imageio.h>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -87,84 +90,57 @@ std::vector<Integer> quantised(const std::vector<float>& unit_values, float maxi
   return values;
 }
 
-OIIO::ImageSpec spec_with_metadata(int width, int height, int channel_count, OIIO::TypeDesc type,
-                                   const WriteOptions& options) {
-  OIIO::ImageSpec spec(width, height, channel_count, type);
-  spec.attribute("Software", "limner");
-  for (const auto& [name, value] : options.metadata) spec.attribute(name, value);
-  return spec;
+// The metadata every file gets: what made it, then the caller's entries.
+std::map<std::string, std::string> file_metadata(const WriteOptions& options) {
+  std::map<std::string, std::string> metadata{{"Software", "limner"}};
+  for (const auto& [name, value] : options.metadata) metadata[name] = value;
+  return metadata;
 }
 
-// OpenImageIO stamps TIFF (DateTime) and OpenEXR (capDate) files with the
-// current time unless given a DateTime, which would make identical renders
-// differ; write the EXIF form for "unknown" (blanks but the colons) unless the
-// caller gives one. PNG gets no time stamp either way.
-void keep_time_out(OIIO::ImageSpec& spec, const WriteOptions& options) {
-  if (!options.metadata.count("DateTime")) spec.attribute("DateTime", "    :  :     :  :  ");
-}
-
-// One OpenImageIO write into `file`; any failure becomes a RenderFailure at `where`.
-void write_with_image_output(const char* format_name, const std::filesystem::path& file,
-                             const OIIO::ImageSpec& spec, OIIO::TypeDesc data_type,
-                             const void* data, const SourceLocation& where) {
-  auto fail = [&](const std::string& detail) {
-    throw Error(ErrorKind::RenderFailure, where,
-                std::string("cannot write ") + format_name + " image: " + detail);
-  };
-  std::unique_ptr<OIIO::ImageOutput> output = OIIO::ImageOutput::create(format_name);
-  if (!output) fail(OIIO::geterror());
-  if (!output->open(file.string(), spec)) fail(output->geterror());
-  if (!output->write_image(data_type, data)) {
-    const std::string message = output->geterror();
-    output->close();
-    fail(message);
-  }
-  if (!output->close()) fail(output->geterror());
-}
-
-void write_png(const std::filesystem::path& file, const ImageBuffer& image,
-               const WriteOptions& options, const SourceLocation& where) {
+std::vector<unsigned char> encode_png_file(const ImageBuffer& image, const WriteOptions& options,
+                                           const SourceLocation& where) {
   const BeautyChannels channels = beauty_channels(image, where);
   const std::vector<std::uint8_t> pixels = quantised<std::uint8_t>(
       encoded_rgba(image, channels, options.background, !options.png_straight_alpha), 255.0f);
-  OIIO::ImageSpec spec =
-      spec_with_metadata(image.width(), image.height(), 4, OIIO::TypeDesc::UINT8, options);
-  spec.alpha_channel = 3;
-  spec.attribute("oiio:ColorSpace", "sRGB");
-  // The values are already in their final form: stop OpenImageIO from
-  // un-premultiplying them a second time.
-  spec.attribute("oiio:UnassociatedAlpha", 1);
-  write_with_image_output("png", file, spec, OIIO::TypeDesc::UINT8, pixels.data(), where);
+  return encode_png(image.width(), image.height(), pixels, file_metadata(options), where);
 }
 
-void write_tiff(const std::filesystem::path& file, const ImageBuffer& image,
-                const WriteOptions& options, const SourceLocation& where) {
+std::vector<unsigned char> encode_tiff_file(const ImageBuffer& image, const WriteOptions& options,
+                                            const SourceLocation& where) {
   const BeautyChannels channels = beauty_channels(image, where);
   const std::vector<std::uint16_t> pixels = quantised<std::uint16_t>(
       encoded_rgba(image, channels, options.background, false), 65535.0f);
-  OIIO::ImageSpec spec =
-      spec_with_metadata(image.width(), image.height(), 4, OIIO::TypeDesc::UINT16, options);
-  spec.alpha_channel = 3;
-  spec.attribute("oiio:ColorSpace", "sRGB");
-  spec.attribute("oiio:UnassociatedAlpha", 1);  // written as an unassociated extra sample
-  spec.attribute("compression", "zip");
-  keep_time_out(spec, options);
-  write_with_image_output("tiff", file, spec, OIIO::TypeDesc::UINT16, pixels.data(), where);
+  return encode_tiff(image.width(), image.height(), pixels, file_metadata(options), where);
 }
 
-void write_exr(const std::filesystem::path& file, const ImageBuffer& image,
-               const WriteOptions& options, const SourceLocation& where) {
+// JPEG has no alpha: the straight colour over the background, in linear light, then sRGB.
+std::vector<unsigned char> encode_jpeg_file(const ImageBuffer& image, const WriteOptions& options,
+                                            const SourceLocation& where) {
+  const BeautyChannels channels = beauty_channels(image, where);
+  const Rgb background = options.background.unaryExpr(&clamp_unit);
+  std::vector<std::uint8_t> rgb(size_t(image.width()) * size_t(image.height()) * 3);
+  std::uint8_t* out = rgb.data();
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x, out += 3) {
+      const float* pixel = image.pixel(x, y);
+      const float coverage = channels.a >= 0 ? pixel[channels.a] : 1.0f;
+      Rgb linear = background;
+      if (coverage > 0.0f) {  // false for NaN too
+        const Rgb straight = Rgb(pixel[channels.r], pixel[channels.g], pixel[channels.b]) / coverage;
+        const float alpha = clamp_unit(coverage);
+        linear = straight.unaryExpr(&clamp_unit) * alpha + background * (1.0f - alpha);
+      }
+      const Rgb encoded = linear_to_srgb(linear.unaryExpr(&clamp_unit));
+      for (int c = 0; c < 3; ++c) out[c] = quantise<std::uint8_t>(encoded[c], 255.0f);
+    }
+  const int quality = std::clamp(options.jpeg_quality, 1, 100);
+  return encode_jpeg(image.width(), image.height(), rgb, quality, file_metadata(options), where);
+}
+
+std::vector<unsigned char> encode_exr_file(const ImageBuffer& image, const WriteOptions& options,
+                                           const SourceLocation& where) {
   beauty_channels(image, where);
-  OIIO::ImageSpec spec = spec_with_metadata(image.width(), image.height(), image.channel_count(),
-                                            OIIO::TypeDesc::FLOAT, options);
-  spec.channelnames = image.channel_names();
-  spec.alpha_channel = image.channel_index("A");
-  spec.z_channel = image.channel_index("Z");
-  spec.attribute("oiio:ColorSpace", "Linear");
-  spec.attribute("compression", "zip");
-  keep_time_out(spec, options);
-  write_with_image_output("openexr", file, spec, OIIO::TypeDesc::FLOAT, image.data().data(),
-                          where);
+  return encode_exr(image, file_metadata(options), where);
 }
 
 }  // namespace
@@ -172,12 +148,13 @@ void write_exr(const std::filesystem::path& file, const ImageBuffer& image,
 ImageFormat image_format_for(const std::filesystem::path& path, const SourceLocation& where) {
   const std::string extension = lowercase(path.extension().string());
   if (extension == ".png") return ImageFormat::Png;
+  if (extension == ".jpg" || extension == ".jpeg") return ImageFormat::Jpeg;
   if (extension == ".exr") return ImageFormat::Exr;
   if (extension == ".tif" || extension == ".tiff") return ImageFormat::Tiff;
   const std::string shown = extension.empty() ? std::string("no extension")
                                               : "extension \"" + path.extension().string() + "\"";
   throw_input_error(where, "cannot write image " + quoted(path) + ": unsupported " + shown +
-                               " (supported: .png, .exr, .tif, .tiff)");
+                               " (supported: .png, .jpg, .jpeg, .exr, .tif, .tiff)");
 }
 
 void check_output_path(const std::filesystem::path& path, const SourceLocation& where) {
@@ -208,14 +185,15 @@ void check_output_path(const std::filesystem::path& path, const SourceLocation& 
 void write_image(const std::filesystem::path& path, const ImageBuffer& image,
                  const WriteOptions& options) {
   const SourceLocation where{path.string(), 0, 0, {}};
-  const ImageFormat format = image_format_for(path, where);
-  AtomicOutputPath output(path);
-  switch (format) {
-    case ImageFormat::Png: write_png(output.temporary(), image, options, where); break;
-    case ImageFormat::Exr: write_exr(output.temporary(), image, options, where); break;
-    case ImageFormat::Tiff: write_tiff(output.temporary(), image, options, where); break;
+  std::vector<unsigned char> bytes;
+  const char* name = "";
+  switch (image_format_for(path, where)) {
+    case ImageFormat::Png: bytes = encode_png_file(image, options, where), name = "png"; break;
+    case ImageFormat::Jpeg: bytes = encode_jpeg_file(image, options, where), name = "jpeg"; break;
+    case ImageFormat::Exr: bytes = encode_exr_file(image, options, where), name = "openexr"; break;
+    case ImageFormat::Tiff: bytes = encode_tiff_file(image, options, where), name = "tiff"; break;
   }
-  output.commit();
+  write_file_atomically(path, bytes, std::string(name) + " image");
 }
 
 }  // namespace limner

@@ -2,9 +2,9 @@
 #include "texture/brush_image.h"
 
 #include "core/math.h"
+#include "io/image_reader.h"
 #include "texture/builtin_brushes.h"
 
-#include <OpenImageIO/imageio.h>
 
 #include <map>
 #include <mutex>
@@ -55,26 +55,11 @@ BrushImage load_brush_image(const std::filesystem::path& file, const SourceLocat
   if (!std::filesystem::exists(file, error)) throw_input_error(where, "brush image '" + shown + "' does not exist");
   if (std::filesystem::is_directory(file, error))
     throw_input_error(where, "brush image '" + shown + "' is a folder, not an image");
-  // Straight alpha: OpenImageIO would otherwise premultiply RGB by A on reading.
-  OIIO::ImageSpec config;
-  config.attribute("oiio:UnassociatedAlpha", 1);
-  auto input = OIIO::ImageInput::open(shown, &config);
-  if (!input) {
-    std::string reason = OIIO::geterror();
-    throw_input_error(where, "cannot read brush image '" + shown + "'" + (reason.empty() ? "" : ": " + reason));
-  }
-  const OIIO::ImageSpec& spec = input->spec();
-  const int width = spec.width, height = spec.height, channels = spec.nchannels;
-  if (width <= 0 || height <= 0 || channels <= 0)
-    throw_input_error(where, "brush image '" + shown + "' is empty");
+  const DecodedImage decoded = read_image_file(file, where, "brush image");
+  const int width = decoded.width, height = decoded.height, channels = decoded.channels;
   if (int64_t(width) * height > int64_t(8192) * 8192)
     throw_input_error(where, "brush image '" + shown + "' is larger than 8192×8192 texels");
-  std::vector<float> pixels(size_t(width) * height * channels);
-  if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, pixels.data())) {
-    const std::string reason = input->geterror();
-    throw_input_error(where, "cannot read brush image '" + shown + "'" + (reason.empty() ? "" : ": " + reason));
-  }
-  input->close();
+  const std::vector<float>& pixels = decoded.pixels;
   std::vector<float> alpha(size_t(width) * height);
   for (size_t i = 0; i < alpha.size(); ++i) {
     const float* p = &pixels[i * channels];

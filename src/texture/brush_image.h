@@ -2,8 +2,8 @@
 // transparent (Pal 2004, ch. III "Brush Texture specifications", Fig. 21:
 // "the stroke image file is read just to define the shape of the stroke and
 // all color information is multiplied later"). The project's own brushes are
-// generated (texture/builtin_brushes.h); users' PNG/TIFF files are read with
-// OpenImageIO.
+// generated (texture/builtin_brushes.h); users' PNG, JPEG, TIFF or EXR files
+// are read with io/image_reader.h.
 #pragma once
 
 #include "core/error.h"
@@ -61,7 +61,7 @@ class BrushImage {
   float coverage_ = 0.0f;
 };
 
-// Reads a brush from a PNG, TIFF or any image OpenImageIO reads. One channel
+// Reads a brush from a PNG, JPEG, TIFF or OpenEXR file. One channel
 // is the alpha; gray + alpha multiplies them; RGB uses its Rec. 709 luminance;
 // RGBA multiplies the luminance by alpha. Stored values are taken as they are
 // (no sRGB decoding): a mid-gray 128 is alpha 0.5, as a painter expects.

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include <OpenImageIO/imageio.h>
+#include "support/image_files.h"
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -46,12 +46,11 @@ TEST(PaintsCommand, WritesTheSwatchChartAndListsScenePaints) {
   const CommandResult result = run_limner("paints " + scene.string() + " -o " + chart.string() + " --swatch 8");
   ASSERT_EQ(result.exit_code, 0) << result.output;
   EXPECT_NE(result.output.find("ochre"), std::string::npos);
-  auto input = OIIO::ImageInput::open(chart.string());
-  ASSERT_TRUE(input);
+  const limner::testing::FileImage image = limner::testing::read_png_file(chart);
+  ASSERT_TRUE(image.ok) << image.error;
   // 13 paints, swatch 8, gap 1, pitch 9: width max(10·9 + 3, 1 + 13·9) = 118, height 2 + 2·13·9 = 236.
-  EXPECT_EQ(input->spec().width, 118);
-  EXPECT_EQ(input->spec().height, 236);
-  input->close();
+  EXPECT_EQ(image.width, 118);
+  EXPECT_EQ(image.height, 236);
   fs::remove_all(folder);
 }
 

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include <OpenImageIO/imageio.h>
+#include "io/image_reader.h"
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -63,10 +63,12 @@ class Sequence : public ::testing::Test {
 };
 
 bool is_image(const fs::path& path, int width, int height) {
-  auto input = OIIO::ImageInput::open(path.string());
-  if (!input) return false;
-  const OIIO::ImageSpec& spec = input->spec();
-  return spec.width == width && spec.height == height;
+  try {
+    const limner::DecodedImage image = limner::read_image_file(path, {});
+    return image.width == width && image.height == height;
+  } catch (const limner::Error&) {
+    return false;
+  }
 }
 
 TEST_F(Sequence, WritesEveryFrameByThePattern) {

@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include <OpenImageIO/imageio.h>
+#include "support/image_files.h"
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
@@ -206,12 +206,11 @@ TEST(SlurmFarm, TwelveFramesInChunksOfFourComeBackWhole) {
       char name[32];
       std::snprintf(name, sizeof name, "spin.%04d.png", frame);
       const fs::path path = folder / "out" / name;
-      auto input = OIIO::ImageInput::open(path.string());
-      ASSERT_TRUE(input) << path << " missing or unreadable; logs:\n" << read_text(folder / ("out/limner-slurm/limner-spin-" + job + "_0.log"));
-      EXPECT_EQ(input->spec().width, 32) << path;
-      EXPECT_EQ(input->spec().height, 24) << path;
-      std::vector<unsigned char> pixels(32 * 24 * input->spec().nchannels);
-      EXPECT_TRUE(input->read_image(0, 0, 0, -1, OIIO::TypeDesc::UINT8, pixels.data())) << path;
+      const limner::testing::FileImage image = limner::testing::read_png_file(path);
+      ASSERT_TRUE(image.ok) << path << " missing or unreadable (" << image.error << "); logs:\n"
+                            << read_text(folder / ("out/limner-slurm/limner-spin-" + job + "_0.log"));
+      EXPECT_EQ(image.width, 32) << path;
+      EXPECT_EQ(image.height, 24) << path;
     }
     // The script and one log per task sit next to the frames.
     EXPECT_TRUE(fs::exists(folder / "out/limner-slurm/limner-spin.sbatch"));

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include <OpenImageIO/imageio.h>
+#include "support/image_files.h"
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -149,14 +149,10 @@ TEST(PainterlyErrors, MissingAndUnreadableBrushesAreNamed) {
 TEST(PainterlyErrors, BrushesAreFoundBesideTheSceneFile) {
   const fs::path folder = temporary_folder("relative");
   fs::create_directories(folder / "brushes");
-  auto out = OIIO::ImageOutput::create("png");
-  ASSERT_TRUE(out);
   const std::string file = (folder / "brushes" / "dab.png").string();
-  ASSERT_TRUE(out->open(file, OIIO::ImageSpec(8, 8, 1, OIIO::TypeDesc::UINT8)));
   std::vector<unsigned char> pixels(64, 0);
   pixels[3 * 8 + 3] = pixels[3 * 8 + 4] = pixels[4 * 8 + 3] = pixels[4 * 8 + 4] = 255;
-  ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, pixels.data()));
-  out->close();
+  ASSERT_TRUE(testing::write_png_file(file, 8, 8, 1, pixels));
   auto document = JsonDocument::parse_text(
       scene_with_style(R"({"look": "painterly", "strokes": {"brushes": ["brushes/dab.png"]}})"), "scene.json", folder);
   const SceneDesc scene = load_scene_document(document);

@@ -10,7 +10,7 @@
 #include "scene/builtin_meshes.h"
 #include "texture/builtin_brushes.h"
 
-#include <OpenImageIO/imageio.h>
+#include "support/image_files.h"
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -435,10 +435,7 @@ TEST(PainterlyLook, BumpTiltsTheNormalDownTheStrokesSlopesAndRelightsThem) {
         const float r = std::hypot((x + 0.5f) / size - 0.5f, (y + 0.5f) / size - 0.5f);
         pixels[y * size + x] = uint16_t(std::lround(65535.0f * std::max(0.0f, 1.0f - 2.0f * r)));
       }
-    auto out = OIIO::ImageOutput::create(cone);
-    ASSERT_TRUE(out && out->open(cone, OIIO::ImageSpec(size, size, 1, OIIO::TypeDesc::UINT16)));
-    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT16, pixels.data()));
-    out->close();
+    ASSERT_TRUE(testing::write_png16_file(cone, size, size, pixels));
   }
   auto look_with = [&](float strength) {
     return make_look(R"({"base_color": [0.5, 0.5, 0.5], "diffuse_color": [1, 1, 1], "shadow_color": [0, 0, 0],

@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 #include <httplib.h>
-#include <OpenImageIO/imageio.h>
+#include "support/image_files.h"
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
@@ -71,15 +71,12 @@ struct Pixels {
 
 Pixels decode_png_file(const fs::path& file) {
   Pixels pixels;
-  auto input = OIIO::ImageInput::open(file.string());
-  if (!input) return pixels;
-  const OIIO::ImageSpec& spec = input->spec();
-  pixels.width = spec.width;
-  pixels.height = spec.height;
-  pixels.channels = spec.nchannels;
-  pixels.values.resize(size_t(spec.width) * spec.height * spec.nchannels);
-  input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, pixels.values.data());
-  input->close();
+  const testing::FileImage image = testing::read_png_file(file);
+  if (!image.ok) return pixels;
+  pixels.width = image.width;
+  pixels.height = image.height;
+  pixels.channels = image.channels;
+  pixels.values.assign(image.values.begin(), image.values.end());
   return pixels;
 }
 

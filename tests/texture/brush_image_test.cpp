@@ -1,10 +1,10 @@
 // Brush images: the built-in brushes' shapes, bilinear sampling, reading
-// users' files with OpenImageIO, the cache, and bad files.
+// users' files (written here with libpng), the cache, and bad files.
 #include "core/math.h"
 #include "texture/brush_image.h"
 #include "texture/builtin_brushes.h"
 
-#include <OpenImageIO/imageio.h>
+#include "support/image_files.h"
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -26,12 +26,7 @@ fs::path temporary_folder(const std::string& name) {
 }
 
 void write_png(const fs::path& path, int width, int height, int channels, const std::vector<unsigned char>& pixels) {
-  auto out = OIIO::ImageOutput::create(path.string());
-  ASSERT_TRUE(out);
-  OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
-  ASSERT_TRUE(out->open(path.string(), spec));
-  ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, pixels.data()));
-  out->close();
+  ASSERT_TRUE(testing::write_png_file(path, width, height, channels, pixels));
 }
 
 // Extent of the texels above `level` along x and y, in image widths.

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <cstring>
 
 namespace limner {
 
@@ -139,10 +140,55 @@ bool is_ip_literal(const std::string& name) {
   return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) { return (c >= '0' && c <= '9') || c == '.'; });
 }
 
+// A connection made of one request's bytes: what the server reads, and the answer it writes.
+class RequestBytesStream final : public httplib::Stream {
+ public:
+  explicit RequestBytesStream(std::string_view request) : request_(request) {}
+  bool is_readable() const override { return true; }
+  bool is_writable() const override { return true; }
+  ssize_t read(char* out, size_t size) override {
+    const size_t count = std::min(size, request_.size() - position_);
+    std::memcpy(out, request_.data() + position_, count);
+    position_ += count;
+    return ssize_t(count);
+  }
+  ssize_t write(const char* bytes, size_t size) override {
+    answer_.append(bytes, size);
+    return ssize_t(size);
+  }
+  void get_remote_ip_and_port(std::string& ip, int& port) const override {
+    ip = "127.0.0.1";
+    port = 0;
+  }
+  void get_local_ip_and_port(std::string& ip, int& port) const override {
+    ip = "127.0.0.1";
+    port = 0;
+  }
+  socket_t socket() const override { return INVALID_SOCKET; }
+  const std::string& answer() const { return answer_; }
+
+ private:
+  std::string_view request_;
+  size_t position_ = 0;
+  std::string answer_;
+};
+
+// httplib::Server with its request processing (protected there) reachable
+// for bytes that did not come from a socket.
+class InProcessServer final : public httplib::Server {
+ public:
+  std::string answer(std::string_view request) {
+    RequestBytesStream stream(request);
+    bool connection_closed = false;
+    process_request(stream, true, connection_closed, [](httplib::Request&) {});
+    return stream.answer();
+  }
+};
+
 }  // namespace
 
 PreviewServer::PreviewServer(PreviewSession& session, PreviewServerOptions options)
-    : session_(session), options_(std::move(options)), server_(std::make_unique<httplib::Server>()) {
+    : session_(session), options_(std::move(options)), server_(std::make_unique<InProcessServer>()) {
   server_->set_payload_max_length(options_.max_body_bytes);
   // Short timeouts and more workers than the library's 8: a client that opens
   // connections and sends nothing must not starve the page.
@@ -319,6 +365,10 @@ bool PreviewServer::run() { return server_->listen_after_bind(); }
 
 void PreviewServer::stop() {
   if (server_) server_->stop();
+}
+
+std::string PreviewServer::answer(std::string_view request) {
+  return static_cast<InProcessServer&>(*server_).answer(request);
 }
 
 std::string PreviewServer::url() const {

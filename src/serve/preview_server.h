@@ -10,6 +10,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
 
 namespace httplib {
 class Server;
@@ -40,6 +41,11 @@ class PreviewServer {
   void stop();
   // "http://127.0.0.1:8080/" once bound.
   std::string url() const;
+
+  // The raw bytes of one HTTP request answered as a connection would answer
+  // them (the same checks and routes), without a socket or bind(): the raw
+  // response. The fuzzer's way in (fuzz/serve_request_fuzzer.cpp).
+  std::string answer(std::string_view request);
 
  private:
   void add_routes();

@@ -85,7 +85,7 @@ std::function<int()> add_paints_command(CLI::App& app) {
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);
   command->add_option("-o,--output", arguments->output,
-                      "Also write a swatch chart (.png, .exr, .tif): every paint at several thicknesses over white\n"
+                      "Also write a swatch chart (.png, .jpg, .exr, .tif): every paint at several thicknesses over white\n"
                       "and over black, and a grid of glazes of every pair.");
   command->add_option("--swatch", arguments->swatch, "Swatch size in pixels (default 48).")->type_name("PIXELS");
   command->footer(

@@ -290,8 +290,9 @@ std::function<int()> add_render_command(CLI::App& app) {
   CLI::App* command = app.add_subcommand("render", "Render a scene to an image, a frame sequence or a video.");
   add_image_options(*command, *arguments);
   command->add_option("-o,--output", arguments->output,
-                      "Output; the format follows the extension: .png (8-bit sRGB + alpha), .exr (linear,\n"
-                      "multi-layer with AOVs), .tif (16-bit sRGB), .mp4 (H.264 video through ffmpeg).\n"
+                      "Output; the format follows the extension: .png (8-bit sRGB + alpha), .jpg/.jpeg (8-bit\n"
+                      "sRGB over the background, quality 90), .exr (linear, multi-layer with AOVs), .tif (16-bit\n"
+                      "sRGB), .mp4 (H.264 video through ffmpeg). A failed write exits 1 and keeps the old file.\n"
                       "For a sequence each run of '#' is the frame number zero-padded to its length\n"
                       "(shot.####.exr), as is printf's %04d. Default: SCENE-NAME.png in the current folder.");
   command->add_option("--frames", arguments->frames,

@@ -56,8 +56,8 @@ struct WriteOptions {
   // pipelines such as game engines expect); the background is then unused,
   // because an associated colour at A = 0 is 0.
   bool png_straight_alpha = true;
-  // JPEG only: libjpeg's quality scale, 1–100 (clamped). 90 keeps paper grain
-  // and stroke edges without visible blocks at about a fifth of the PNG's size.
+  // JPEG only: libjpeg's quality scale, 1–100 (clamped); 90 is the common
+  // "high quality" setting, without chroma subsampling for coloured strokes.
   int jpeg_quality = 90;
   // String attributes stored in the file, e.g. "limner:scene", "limner:spp".
   // OpenEXR keeps them all; PNG and TIFF keep what their format can hold.

@@ -13,6 +13,7 @@
 // the renderer treats it as a plain scale factor on the light's colour.
 #include "scene/importer.h"
 
+#include "core/checked_size.h"
 #include "core/file_confinement.h"
 
 #include <tiny_gltf.h>
@@ -143,6 +144,11 @@ GltfInterpolation sampler_interpolation(const std::string& text, bool* known) {
   *known = false;
   return GltfInterpolation::Linear;
 }
+
+// An accessor without a buffer view is zeros with sparse substitutions, so no
+// buffer bounds its count; this one does (16.7 million elements, at most 512 MB
+// decoded), far above any mesh limner renders.
+constexpr size_t kMaxElementsWithoutBuffer = size_t(1) << 24;
 
 class GltfReader {
  public:
@@ -336,9 +342,11 @@ class GltfReader {
     if (view.buffer < 0 || view.buffer >= int(model_.buffers.size()))
       fail(what + ": buffer view " + std::to_string(view_index) + " refers to a missing buffer");
     const tinygltf::Buffer& buffer = model_.buffers[view.buffer];
-    if (view.byteOffset + view.byteLength > buffer.data.size())
+    const std::optional<size_t> view_end = checked_sum({view.byteOffset, view.byteLength});
+    if (!view_end || *view_end > buffer.data.size())
       fail(what + ": buffer view " + std::to_string(view_index) + " runs past the end of its buffer");
-    if (offset + length > view.byteLength)
+    const std::optional<size_t> end = checked_sum({offset, length});
+    if (!end || *end > view.byteLength)
       fail(what + " runs past the end of buffer view " + std::to_string(view_index));
     if (stride) *stride = view.byteStride;
     return buffer.data.data() + view.byteOffset + offset;
@@ -359,6 +367,30 @@ class GltfReader {
       fail(what + ": accessor " + std::to_string(accessor_index) + " has an unknown component type");
     const size_t element_size = size_t(components) * size_t(component_size);
     const size_t count = accessor.count;
+    const std::string accessor_what = what + ": accessor " + std::to_string(accessor_index);
+
+    // Every size is checked before anything is allocated: the file's counts
+    // are only trusted once its buffers are known to hold them.
+    const unsigned char* bytes = nullptr;
+    size_t stride = 0;
+    if (accessor.bufferView >= 0 && count > 0) {
+      view_bytes(accessor.bufferView, 0, 0, &stride, what);
+      if (stride == 0) stride = element_size;
+      if (stride < element_size || stride % size_t(component_size) != 0)
+        fail(what + ": byte stride " + std::to_string(stride) + " does not fit its elements");
+      const std::optional<size_t> last = checked_product({count - 1, stride});
+      const std::optional<size_t> span = last ? checked_sum({*last, element_size}) : std::nullopt;
+      if (!span) fail(accessor_what + " has " + std::to_string(count) + " elements, more than any buffer holds");
+      bytes = view_bytes(accessor.bufferView, accessor.byteOffset, *span, nullptr, what);
+    } else if (count > kMaxElementsWithoutBuffer) {
+      // Zeros (and sparse substitutions) only: nothing in the file bounds the count.
+      fail(accessor_what + " has " + std::to_string(count) + " elements without a buffer view; limner reads at most " +
+           std::to_string(kMaxElementsWithoutBuffer));
+    }
+    const int sparse_count = accessor.sparse.isSparse ? accessor.sparse.count : 0;
+    if (sparse_count < 0 || size_t(sparse_count) > count)
+      fail(accessor_what + ": sparse count " + std::to_string(sparse_count) + " is not between 0 and the accessor's " +
+           std::to_string(count) + " elements");
 
     std::vector<double> values(count * components, 0.0);
     auto decode = [&](const unsigned char* bytes, size_t stride, size_t n, double* out) {
@@ -369,24 +401,18 @@ class GltfReader {
         }
     };
 
-    if (accessor.bufferView >= 0 && count > 0) {
-      size_t stride = 0;
-      view_bytes(accessor.bufferView, 0, 0, &stride, what);
-      if (stride == 0) stride = element_size;
-      if (stride < element_size || stride % size_t(component_size) != 0)
-        fail(what + ": byte stride " + std::to_string(stride) + " does not fit its elements");
-      const size_t span = (count - 1) * stride + element_size;
-      const unsigned char* bytes = view_bytes(accessor.bufferView, accessor.byteOffset, span, nullptr, what);
-      decode(bytes, stride, count, values.data());
-    }
+    if (bytes) decode(bytes, stride, count, values.data());
 
-    if (accessor.sparse.isSparse && accessor.sparse.count > 0) {
-      const size_t n = size_t(accessor.sparse.count);
+    if (sparse_count > 0) {
+      const size_t n = size_t(sparse_count);
       const int index_type = accessor.sparse.indices.componentType;
       const int index_size = tinygltf::GetComponentSizeInBytes(uint32_t(index_type));
       if (index_size <= 0) fail(what + ": sparse indices have an unknown component type");
+      if (accessor.sparse.indices.byteOffset < 0 || accessor.sparse.values.byteOffset < 0)
+        fail(what + ": sparse byte offsets must not be negative");
+      // n ≤ count, and count elements fit in memory (values above), so these products cannot overflow.
       const unsigned char* index_bytes = view_bytes(accessor.sparse.indices.bufferView,
-                                                    size_t(accessor.sparse.indices.byteOffset), n * index_size,
+                                                    size_t(accessor.sparse.indices.byteOffset), n * size_t(index_size),
                                                     nullptr, what + " (sparse indices)");
       const unsigned char* value_bytes = view_bytes(accessor.sparse.values.bufferView,
                                                     size_t(accessor.sparse.values.byteOffset), n * element_size,

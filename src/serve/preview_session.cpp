@@ -75,12 +75,17 @@ OrderedJson with_editable_defaults(OrderedJson document) {
   if (no_lights && !document.contains("import")) document["lights"] = OrderedJson::parse(default_lights_json().dump());
   if (document.contains("objects") && document["objects"].is_array() &&
       (!document.contains("styles") || document["styles"].is_object())) {
-    std::string name = "default";
-    for (int n = 2; document.contains("styles") && document["styles"].contains(name); ++n) name = "default " + std::to_string(n);
-    for (OrderedJson& object : document["objects"]) {
-      if (!object.is_object() || object.contains("style")) continue;
-      object["style"] = name;
-      if (!document.contains("styles") || !document["styles"].contains(name)) document["styles"][name] = {{"look", "phong"}};
+    auto unstyled = [](const OrderedJson& object) { return object.is_object() && !object.contains("style"); };
+    const OrderedJson& objects = document["objects"];
+    if (std::any_of(objects.begin(), objects.end(), unstyled)) {
+      std::string name = "default";
+      for (int n = 2; document.contains("styles") && document["styles"].contains(name); ++n) name = "default " + std::to_string(n);
+      // The style goes in before the objects are walked: adding a key to the
+      // document moves its values (an ordered_json keeps them in one vector),
+      // which would leave a loop over document["objects"] on freed memory.
+      document["styles"][name] = {{"look", "phong"}};
+      for (OrderedJson& object : document["objects"])
+        if (unstyled(object)) object["style"] = name;
     }
   }
   if (!document.contains("styles") || !document["styles"].is_object()) return document;

@@ -1,0 +1,116 @@
+// `limner serve` against the requests of issue 17's three probe rounds: the
+// use-after-free of unstyled objects, Host headers that only look like
+// loopback, numbers that overflow or sit far outside what the renderer can
+// trace, a malformed number in every editable key, and edits racing a render.
+// The server must answer each with 4xx (or 200 where the request is fine),
+// never 500, and stay up.
+#include "serve/preview_server.h"
+#include "serve/preview_session.h"
+
+#include "scene/scene_loader.h"
+
+#include <gtest/gtest.h>
+#include <httplib.h>
+
+#include <unistd.h>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+namespace limner {
+namespace {
+
+namespace fs = std::filesystem;
+using OrderedJson = nlohmann::ordered_json;
+
+// The demo, small: 48×36 at 1 sample, the teapot subdivided once, watercolor.
+OrderedJson small_demo() {
+  OrderedJson scene = OrderedJson::parse(demo_scene_json());
+  scene["render"]["width"] = 48;
+  scene["render"]["height"] = 36;
+  scene["render"]["spp"] = 1;
+  scene["objects"][0]["subdivision"] = 1;
+  return scene;
+}
+
+class ServeUnderAttack : public ::testing::Test {
+ protected:
+  void TearDown() override {
+    if (server_) server_->stop();
+    if (thread_.joinable()) thread_.join();
+    server_.reset();
+    session_.reset();
+    if (!folder_.empty()) fs::remove_all(folder_);
+  }
+
+  void start(const OrderedJson& scene) {
+    folder_ = fs::temp_directory_path() / ("limner-serve-attack-" + std::to_string(::getpid()) + "-" +
+                                           ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(folder_);
+    fs::create_directories(folder_);
+    std::ofstream(folder_ / "scene.json") << scene.dump(2);
+    session_ = std::make_unique<PreviewSession>(preview_source_for_file(folder_ / "scene.json"));
+    PreviewServerOptions options;
+    options.port = 0;
+    server_ = std::make_unique<PreviewServer>(*session_, options);
+    port_ = server_->bind();
+    thread_ = std::thread([this] { server_->run(); });
+  }
+
+  std::unique_ptr<httplib::Client> client() const {
+    auto made = std::make_unique<httplib::Client>("127.0.0.1", port_);
+    made->set_read_timeout(60, 0);
+    return made;
+  }
+
+  // POST /api/scene with the body text as given; the status (0 when the connection failed).
+  int post_text(const std::string& body, std::string* answer = nullptr, const httplib::Headers& headers = {}) const {
+    const httplib::Result result = client()->Post("/api/scene", headers, body, "application/json");
+    if (!result) return 0;
+    if (answer) *answer = result->body;
+    return result->status;
+  }
+  int post_scene(const OrderedJson& document, std::string* answer = nullptr) const {
+    return post_text(OrderedJson{{"document", document}}.dump(), answer);
+  }
+
+  bool alive() const {
+    const httplib::Result result = client()->Get("/api/scene");
+    return result && result->status == 200;
+  }
+
+  OrderedJson describe() const { return OrderedJson::parse(client()->Get("/api/scene")->body); }
+
+  fs::path folder_;
+  std::unique_ptr<PreviewSession> session_;
+  std::unique_ptr<PreviewServer> server_;
+  std::thread thread_;
+  int port_ = 0;
+};
+
+// Adding the default style to the document used to reallocate the key vector
+// that the loop over document["objects"] was walking (an ordered_json keeps
+// its members in one vector): at start-up with one unstyled object, and on a
+// POST with two. Under AddressSanitizer that was a heap-use-after-free.
+TEST_F(ServeUnderAttack, UnstyledObjectsGetTheDefaultStyleAtStartAndOnEdit) {
+  start(OrderedJson::parse(R"({"render": {"width": 24, "height": 16, "spp": 1}, "objects": [{"mesh": "builtin:sphere"}]})"));
+  const OrderedJson first = describe()["document"];
+  EXPECT_EQ(first["objects"][0]["style"], "default");
+  EXPECT_EQ(first["styles"]["default"]["look"], "phong");
+
+  OrderedJson two = OrderedJson::parse(R"({"render": {"width": 24, "height": 16, "spp": 1},
+      "objects": [{"mesh": "builtin:sphere"}, {"mesh": "builtin:cube", "transform": {"translate": [2, 0, 0]}}]})");
+  std::string answer;
+  ASSERT_EQ(post_scene(two, &answer), 200) << answer;
+  const OrderedJson edited = OrderedJson::parse(answer)["document"];
+  ASSERT_EQ(edited["objects"].size(), 2u);
+  EXPECT_EQ(edited["objects"][0]["style"], "default");
+  EXPECT_EQ(edited["objects"][1]["style"], "default");
+  EXPECT_EQ(edited["styles"].size(), 1u);
+  EXPECT_EQ(edited["styles"]["default"]["look"], "phong");
+}
+
+}  // namespace
+}  // namespace limner

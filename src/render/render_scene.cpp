@@ -2,6 +2,7 @@
 
 #include "render/embree_mesh_cache.h"
 #include "render/render_mesh_cache.h"
+#include "render/scene_extent.h"
 
 #include <tbb/parallel_for.h>
 
@@ -45,6 +46,7 @@ const Look* RenderScene::look_for(const ObjectDesc& object, const RenderSceneOpt
 
 RenderScene::RenderScene(const SceneDesc& scene, const RenderSceneOptions& options)
     : scene_(scene), camera_(scene.camera, scene.render.width, scene.render.height) {
+  check_scene_extent(scene, camera_);  // before anything reaches Embree
   // Every style is turned into a look even if unused, so its typos are reported.
   for (const StyleDesc& style : scene.styles) {
     if (looks_by_style_.count("style " + style.name)) continue;
@@ -96,15 +98,10 @@ RenderScene::RenderScene(const SceneDesc& scene, const RenderSceneOptions& optio
     if (id == mesh_ids.end())
       id = mesh_ids.emplace(mesh, embree_->add_mesh(cached_embree_mesh(target.prepared.render_mesh))).first;
     embree_->add_instance(id->second, target.object_to_world);
-    Vec3f mesh_lower, mesh_upper;
-    mesh->bounds(mesh_lower, mesh_upper);
-    for (int corner = 0; corner < 8; ++corner) {
-      const Vec3f p((corner & 1) ? mesh_upper.x() : mesh_lower.x(), (corner & 2) ? mesh_upper.y() : mesh_lower.y(),
-                    (corner & 4) ? mesh_upper.z() : mesh_lower.z());
-      const Vec3f world = transform_point(target.object_to_world, p);
-      lower = lower.cwiseMin(world);
-      upper = upper.cwiseMax(world);
-    }
+    Vec3f object_lower, object_upper;
+    world_bounds(*mesh, target.object_to_world, object_lower, object_upper);
+    lower = lower.cwiseMin(object_lower);
+    upper = upper.cwiseMax(object_upper);
   }
   embree_->commit();
   if (!objects_.empty()) scene_scale_ = std::max(1e-6f, 0.5f * (upper - lower).norm());

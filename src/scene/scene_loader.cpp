@@ -111,9 +111,10 @@ CameraDesc read_camera(const Parameters& p) {
   camera.look_at = p.get_vec3("look_at", camera.look_at);
   camera.up = p.get_vec3("up", camera.up);
   camera.name = p.get_string("name", "");
-  const Vec3f forward = camera.look_at - camera.position;
-  if (forward.norm() < 1e-9f) p.fail("look_at", "camera look_at must differ from its position");
-  if (camera.up.norm() < 1e-9f || forward.normalized().cross(camera.up.normalized()).norm() < 1e-6f)
+  // In double: the difference of two floats near ±3.4e38 overflows a float.
+  const Eigen::Vector3d forward = camera.look_at.cast<double>() - camera.position.cast<double>();
+  if (forward.norm() < 1e-9) p.fail("look_at", "camera look_at must differ from its position");
+  if (camera.up.norm() < 1e-9f || forward.normalized().cross(camera.up.cast<double>().normalized()).norm() < 1e-6)
     p.fail("up", "camera up must not be zero or parallel to the viewing direction");
   p.finish();
   return camera;

@@ -112,5 +112,27 @@ TEST_F(ServeUnderAttack, UnstyledObjectsGetTheDefaultStyleAtStartAndOnEdit) {
   EXPECT_EQ(edited["styles"]["default"]["look"], "phong");
 }
 
+// A camera at 1e19 or an orthographic view 1e30 high aborted inside Embree and took the server down.
+TEST_F(ServeUnderAttack, CoordinatesBeyondWhatCanBeTracedAreA400AndTheServerStaysUp) {
+  start(small_demo());
+  for (const char* camera : {R"({"position": [0, 0, 1e19], "look_at": [0, 0, 0]})",
+                             R"({"type": "orthographic", "height": 1e30, "position": [0, 0, 5]})",
+                             R"({"position": [3e38, -3e38, 3e38], "look_at": [0, 0, 0]})"}) {
+    OrderedJson scene = small_demo();
+    scene["camera"] = OrderedJson::parse(camera);
+    std::string answer;
+    EXPECT_EQ(post_scene(scene, &answer), 400) << camera << ": " << answer;
+    ASSERT_TRUE(alive()) << camera;
+  }
+  OrderedJson far_object = small_demo();
+  far_object["objects"][0]["transform"] = {{"translate", {1.8e19, 0, 0}}};
+  EXPECT_EQ(post_scene(far_object), 400);
+  // The preview of the scene that stayed current still renders.
+  const uint64_t generation = describe()["generation"].get<uint64_t>();
+  const httplib::Result image = client()->Get(("/api/preview?generation=" + std::to_string(generation) + "&level=0").c_str());
+  ASSERT_TRUE(image);
+  EXPECT_EQ(image->status, 200);
+}
+
 }  // namespace
 }  // namespace limner

@@ -1,0 +1,97 @@
+// Issue 17's bad-input campaign as regression tests, through the limner
+// binary as a user meets it: each case exits with its code (2 for bad input),
+// prints a message that names the place, writes nothing, and neither crashes
+// nor hangs (every command runs under `timeout`, whose exit 124 would show a hang).
+#include "support/command_runner.h"
+#include "support/gltf_builder.h"
+
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+using limner::testing::CommandResult;
+using limner::testing::limner_binary;
+using limner::testing::run_shell;
+
+const char* kSmallScene = R"({
+  "render": {"width": 24, "height": 16, "spp": 1},
+  "objects": [{"mesh": "builtin:sphere"}]
+})";
+
+class BadInputCampaign : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    folder_ = fs::temp_directory_path() / ("limner-campaign-" + std::to_string(::getpid()) + "-" +
+                                           ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(folder_);
+    fs::create_directories(folder_);
+  }
+  void TearDown() override { fs::remove_all(folder_); }
+
+  fs::path file(const std::string& name, const std::string& contents) const {
+    const fs::path path = folder_ / name;
+    std::ofstream(path) << contents;
+    return path;
+  }
+  // limner with a time limit: a hang is exit 124, a crash is a signal (−1 from run_shell).
+  CommandResult limner(const std::string& arguments, int seconds = 60) const {
+    return run_shell("timeout -s KILL " + std::to_string(seconds) + " " + limner_binary() + " " + arguments);
+  }
+  // `limner render ARGUMENTS -o out.png` and expects a refusal: exit 2, `fragment` in
+  // the message, no file written in the folder but the scene's own.
+  void expect_refused(const std::string& arguments, const std::string& fragment) const {
+    const size_t files_before = count_files();
+    const CommandResult result = limner("render " + arguments + " -o " + (folder_ / "out.png").string() + " --progress none");
+    EXPECT_EQ(result.exit_code, 2) << arguments << "\n" << result.output;
+    EXPECT_NE(result.output.find("error"), std::string::npos) << result.output;
+    EXPECT_NE(result.output.find(fragment), std::string::npos) << arguments << "\n" << result.output;
+    EXPECT_EQ(count_files(), files_before) << arguments << " wrote something";
+  }
+  size_t count_files() const {
+    size_t count = 0;
+    for ([[maybe_unused]] const auto& entry : fs::recursive_directory_iterator(folder_)) ++count;
+    return count;
+  }
+  fs::path folder_;
+};
+
+// ---- numbers at the boundary ---------------------------------------------
+
+TEST_F(BadInputCampaign, HugeButFiniteCoordinatesAreLocatedErrorsNotEmbreeAborts) {
+  const std::string objects = R"("objects": [{"mesh": "builtin:sphere"}])";
+  const fs::path far_camera = file("far.json", R"({"camera": {"position": [0, 0, 1e19], "look_at": [0, 0, 0]}, )" + objects + "}");
+  expect_refused(far_camera.string(), "far.json:1:2: error: the camera lies 1e+19 from the origin; limner traces scenes "
+                                     "whose coordinates lie within ±1e12");
+  const fs::path huge_ortho = file("ortho.json", R"({"camera": {"type": "orthographic", "height": 1e30, "position": [0, 0, 5]}, )" + objects + "}");
+  expect_refused(huge_ortho.string(), "orthographic");
+  const fs::path extreme = file("extreme.json", R"({"camera": {"position": [-3e38, 3e38, 3e38], "look_at": [0, 0, 0]}, )" + objects + "}");
+  expect_refused(extreme.string(), "within ±1e12");
+  const fs::path far_object = file("object.json", R"({"objects": [{"mesh": "builtin:sphere", "transform": {"translate": [1.8e19, 0, 0]}}]})");
+  expect_refused(far_object.string(), "object 'sphere' reaches");
+  const fs::path far_light = file("light.json", R"({"lights": [{"type": "point", "position": [0, 1e13, 0]}], )" + objects + "}");
+  expect_refused(far_light.string(), "light");
+}
+
+TEST_F(BadInputCampaign, AGltfNodeFarAwayIsRefused) {
+  limner::testing::GltfBuilder gltf;
+  const int positions = gltf.add_vec3({1, 0, 0, 0, 1, 0, 0, 0, 1});
+  gltf.set_scene({gltf.add_node({{"mesh", gltf.add_mesh("tri", {{"attributes", {{"POSITION", positions}}}})},
+                                 {"translation", {1.8e19, 0, 0}}})});
+  expect_refused(gltf.write_gltf(folder_ / "far.gltf").string(), "within ±1e12");
+}
+
+}  // namespace

@@ -5,6 +5,8 @@
 
 #include <httplib.h>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -125,19 +127,15 @@ void exclusive_port_socket_options(int socket) {
   ::setsockopt(socket, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
 }
 
-bool is_loopback(const std::string& host) {
-  return host == "localhost" || host == "::1" || host.rfind("127.", 0) == 0;
-}
-
 // "name" of "name:port" / "[v6]:port".
 std::string host_name(const std::string& header) {
   if (!header.empty() && header.front() == '[') return header.substr(0, header.find(']') + 1);
   return header.substr(0, header.find(':'));
 }
 
-bool is_ip_literal(const std::string& name) {
-  if (!name.empty() && name.front() == '[') return true;
-  return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) { return (c >= '0' && c <= '9') || c == '.'; });
+std::string lowercase(std::string text) {
+  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return text;
 }
 
 // A connection made of one request's bytes: what the server reads, and the answer it writes.
@@ -185,6 +183,32 @@ class InProcessServer final : public httplib::Server {
   }
 };
 
+// An IP address as a Host header or --host writes it: dotted IPv4, or IPv6
+// (bracketed in a Host header, RFC 3986 §3.2.2). Parsed by inet_pton, so
+// "127.evil.example" is a name, not an address.
+struct IpAddress {
+  bool valid = false, loopback = false;
+};
+
+IpAddress parse_ip_address(const std::string& text) {
+  IpAddress address;
+  in_addr v4{};
+  if (::inet_pton(AF_INET, text.c_str(), &v4) == 1) {
+    address.valid = true;
+    address.loopback = (ntohl(v4.s_addr) >> 24) == 127;  // 127.0.0.0/8
+    return address;
+  }
+  const std::string bare = text.size() >= 2 && text.front() == '[' && text.back() == ']' ? text.substr(1, text.size() - 2) : text;
+  in6_addr v6{};
+  if (::inet_pton(AF_INET6, bare.c_str(), &v6) == 1) {
+    address.valid = true;
+    address.loopback = IN6_IS_ADDR_LOOPBACK(&v6) || (IN6_IS_ADDR_V4MAPPED(&v6) && v6.s6_addr[12] == 127);
+  }
+  return address;
+}
+
+bool is_loopback(const std::string& host) { return lowercase(host) == "localhost" || parse_ip_address(host).loopback; }
+
 }  // namespace
 
 PreviewServer::PreviewServer(PreviewSession& session, PreviewServerOptions options)
@@ -207,12 +231,12 @@ bool PreviewServer::host_allowed(const std::string& host_header) const {
   // re-points here (DNS rebinding), so names are refused: bound to loopback,
   // only loopback names; bound elsewhere, IP addresses, localhost and this
   // machine's own name.
-  const std::string name = host_name(host_header);
-  if (is_loopback(options_.host)) return name == "localhost" || name == "[::1]" || name.rfind("127.", 0) == 0;
+  const std::string name = lowercase(host_name(host_header));
   if (name.empty()) return false;
-  if (is_ip_literal(name) || name == "localhost") return true;
+  if (is_loopback(options_.host)) return is_loopback(name);
+  if (name == "localhost" || parse_ip_address(name).valid || name == lowercase(options_.host)) return true;
   char machine[256] = {};
-  return ::gethostname(machine, sizeof machine - 1) == 0 && name == machine;
+  return ::gethostname(machine, sizeof machine - 1) == 0 && name == lowercase(machine);
 }
 
 void PreviewServer::add_routes() {

@@ -112,6 +112,29 @@ TEST_F(ServeUnderAttack, UnstyledObjectsGetTheDefaultStyleAtStartAndOnEdit) {
   EXPECT_EQ(edited["styles"]["default"]["look"], "phong");
 }
 
+// The guard against DNS rebinding compared a prefix: "127.evil.example" passed,
+// and a Save through it wrote a file.
+TEST_F(ServeUnderAttack, OnlyRealLoopbackAddressesPassTheHostCheck) {
+  start(small_demo());
+  const std::string port = ":" + std::to_string(port_);
+  for (const std::string host : {"127.evil.example", "127.0.0.1.evil.example", "127.", "127.0.0.256", "[::2]",
+                                 "localhost.evil.example", "evil.example", ""}) {
+    const httplib::Result result = client()->Get("/api/scene", httplib::Headers{{"Host", host + port}});
+    ASSERT_TRUE(result) << host;
+    EXPECT_EQ(result->status, 403) << host;
+    const httplib::Result save = client()->Post("/api/save", httplib::Headers{{"Host", host + port}},
+                                                R"({"path": "through-rebinding.json"})", "application/json");
+    ASSERT_TRUE(save) << host;
+    EXPECT_EQ(save->status, 403) << host;
+  }
+  EXPECT_FALSE(fs::exists(folder_ / "through-rebinding.json"));
+  for (const std::string host : {"127.0.0.1", "127.1.2.3", "localhost", "LOCALHOST", "[::1]"}) {
+    const httplib::Result result = client()->Get("/api/scene", httplib::Headers{{"Host", host + port}});
+    ASSERT_TRUE(result) << host;
+    EXPECT_EQ(result->status, 200) << host;
+  }
+}
+
 // A camera at 1e19 or an orthographic view 1e30 high aborted inside Embree and took the server down.
 TEST_F(ServeUnderAttack, CoordinatesBeyondWhatCanBeTracedAreA400AndTheServerStaysUp) {
   start(small_demo());

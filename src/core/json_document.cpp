@@ -72,6 +72,9 @@ std::shared_ptr<JsonDocument> JsonDocument::parse_file(const std::filesystem::pa
   std::error_code status_error;
   if (std::filesystem::is_directory(file, status_error))
     throw_input_error(where, "cannot read the file: it is a directory");
+  // A FIFO or a device would block the read below, or never end it.
+  if (std::filesystem::exists(file, status_error) && !std::filesystem::is_regular_file(file, status_error))
+    throw_input_error(where, "cannot read the file: it is not a regular file (a FIFO, a socket or a device)");
   std::ifstream stream(file, std::ios::binary);
   if (!stream) {
     const int open_error = errno;

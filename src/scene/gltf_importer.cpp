@@ -15,6 +15,8 @@
 
 #include "core/checked_size.h"
 #include "core/file_confinement.h"
+#include "core/json_nesting.h"
+#include "core/regular_file.h"
 
 #include <tiny_gltf.h>
 
@@ -24,6 +26,7 @@
 #include <map>
 #include <numbers>
 #include <optional>
+#include <string_view>
 #include <utility>
 
 namespace limner {
@@ -568,6 +571,23 @@ std::string trimmed(std::string text) {
   return text;
 }
 
+// Deeper than any glTF asset nests (a handful of levels, `extras` a few more),
+// shallow enough for tinygltf's recursion on any thread's stack.
+constexpr int kMaxGltfNesting = 512;
+
+// The JSON of a .gltf (the whole file) or of a .glb (its first chunk, glTF
+// 2.0 §4.4.3: a 12-byte header, then the chunk's length and type); an empty
+// view for a malformed container, which tinygltf then reports.
+std::string_view gltf_json_text(const std::vector<unsigned char>& bytes, bool binary) {
+  const char* text = reinterpret_cast<const char*>(bytes.data());
+  if (!binary) return std::string_view(text, bytes.size());
+  if (bytes.size() < 20) return {};
+  uint32_t length = 0;
+  std::memcpy(&length, bytes.data() + 12, 4);
+  if (length > bytes.size() - 20) return {};
+  return std::string_view(text + 20, length);
+}
+
 }  // namespace
 
 ImportedScene imported_scene_at(const ImportedScene& scene, double seconds) {
@@ -593,6 +613,26 @@ ImportedScene imported_scene_at(const ImportedScene& scene, double seconds) {
 }
 
 ImportedScene import_gltf(const std::filesystem::path& file, const SourceLocation& where) {
+  std::string extension = file.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  const bool binary = extension == ".glb";
+  auto refuse = [&](const std::string& reason) {
+    throw_input_error(where, "cannot load glTF file '" + file.string() + "': " + reason);
+  };
+  // Read here rather than by tinygltf, so that the JSON's nesting is checked
+  // before tinygltf's recursive reader sees it (and a FIFO is never opened).
+  require_regular_file(file, where, "glTF file");
+  if (!confined_folder().empty() && !file_allowed(file.string()))
+    refuse("it is outside " + confined_folder().string() + ", the folder the preview server may read");
+  std::vector<unsigned char> bytes;
+  std::string read_error;
+  if (!tinygltf::ReadWholeFile(&bytes, &read_error, file.string(), nullptr)) refuse(trimmed(read_error));
+  if (bytes.empty()) refuse("the file is empty");
+  if (bytes.size() >= (size_t(1) << 32)) refuse("the file is 4 GiB or larger, the most glTF allows");
+  const std::string_view json = gltf_json_text(bytes, binary);
+  if (json_nesting_depth(json) > kMaxGltfNesting)
+    refuse("its JSON nests arrays or objects more than " + std::to_string(kMaxGltfNesting) + " deep");
+
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(skip_image, nullptr);
   if (!confined_folder().empty())
@@ -600,17 +640,19 @@ ImportedScene import_gltf(const std::filesystem::path& file, const SourceLocatio
                            &tinygltf::WriteWholeFile, nullptr});
   tinygltf::Model model;
   std::string error, warning;
-  std::string extension = file.extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  const bool loaded = extension == ".glb" ? loader.LoadBinaryFromFile(&model, &error, &warning, file.string())
-                                          : loader.LoadASCIIFromFile(&model, &error, &warning, file.string());
+  const std::string base_dir = file.parent_path().string();
+  const auto size = static_cast<unsigned int>(bytes.size());
+  const bool loaded =
+      binary ? loader.LoadBinaryFromMemory(&model, &error, &warning, bytes.data(), size, base_dir)
+             : loader.LoadASCIIFromString(&model, &error, &warning, reinterpret_cast<const char*>(bytes.data()), size,
+                                          base_dir);
   // Warnings from tinygltf 2.7 only concern images, which limner does not use;
   // they are reported only when the load fails as well.
   if (!loaded) {
     std::string message = trimmed(error);
     if (!trimmed(warning).empty()) message += (message.empty() ? "" : "; ") + trimmed(warning);
     if (message.empty()) message = "tinygltf could not parse it";
-    throw_input_error(where, "cannot load glTF file '" + file.string() + "': " + message);
+    refuse(message);
   }
   return GltfReader(file, model, where).read();
 }

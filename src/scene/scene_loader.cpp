@@ -3,6 +3,7 @@
 #include "core/parameter_recorder.h"
 
 #include "core/file_confinement.h"
+#include "core/regular_file.h"
 
 #include "scene/animation.h"
 #include "scene/builtin_meshes.h"
@@ -403,9 +404,7 @@ SceneDesc load_scene_document(std::shared_ptr<JsonDocument> document, const std:
 
 std::shared_ptr<JsonDocument> read_scene_document(const fs::path& file) {
   const SourceLocation where{file.string()};
-  std::error_code error;
-  if (!fs::exists(file, error)) throw_input_error(where, "cannot read scene '" + file.string() + "': no such file");
-  if (fs::is_directory(file, error)) throw_input_error(where, "cannot read scene '" + file.string() + "': it is a folder");
+  require_regular_file(file, where, "scene");
   if (is_json(file)) return JsonDocument::parse_file(file);
   // A glTF or mesh file: a scene of just that file, framed automatically when it has no camera.
   Json scene = Json::object();

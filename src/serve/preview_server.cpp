@@ -1,6 +1,7 @@
 #include "serve/preview_server.h"
 
 #include "core/error.h"
+#include "core/json_nesting.h"
 #include "serve/web_assets.h"
 
 #include <httplib.h>
@@ -46,27 +47,9 @@ std::string location_text(const SourceLocation& where) {
 // because copying and printing JSON recurse once per level.
 constexpr int kMaxNesting = 128;
 
-// The deepest nesting of arrays and objects in `text` (strings skipped).
-int nesting_depth(const std::string& text) {
-  int depth = 0, deepest = 0;
-  bool in_string = false, escaped = false;
-  for (const char c : text) {
-    if (in_string) {
-      if (escaped) escaped = false;
-      else if (c == '\\') escaped = true;
-      else if (c == '"') in_string = false;
-      continue;
-    }
-    if (c == '"') in_string = true;
-    else if (c == '[' || c == '{') deepest = std::max(deepest, ++depth);
-    else if (c == ']' || c == '}') --depth;
-  }
-  return deepest;
-}
-
 // The request body as a JSON object, or a 400 (returns false).
 bool parse_body(const httplib::Request& request, httplib::Response& response, OrderedJson& body) {
-  if (nesting_depth(request.body) > kMaxNesting) {
+  if (json_nesting_depth(request.body) > kMaxNesting) {
     send_error(response, 400, "the request body nests arrays or objects more than " + std::to_string(kMaxNesting) +
                                   " deep");
     return false;

@@ -94,4 +94,25 @@ TEST_F(BadInputCampaign, AGltfNodeFarAwayIsRefused) {
   expect_refused(gltf.write_gltf(folder_ / "far.gltf").string(), "within ±1e12");
 }
 
+// ---- files that are not what they claim ---------------------------------
+
+TEST_F(BadInputCampaign, AFifoIsRefusedNotReadForever) {
+  const fs::path fifo = folder_ / "scene.json";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  expect_refused(fifo.string(), "not a regular file");
+  const fs::path gltf_fifo = folder_ / "model.gltf";
+  ASSERT_EQ(::mkfifo(gltf_fifo.c_str(), 0600), 0);
+  expect_refused(gltf_fifo.string(), "not a regular file");
+  const fs::path importer = file("imports.json", R"({"import": "model.gltf"})");
+  expect_refused(importer.string(), "not a regular file");
+}
+
+TEST_F(BadInputCampaign, AGltfNestedTwentyThousandDeepIsRefusedBeforeTinygltf) {
+  std::string extras;
+  for (int i = 0; i < 20000; ++i) extras += "[";
+  for (int i = 0; i < 20000; ++i) extras += "]";
+  const fs::path deep = file("deep.gltf", R"({"asset": {"version": "2.0", "extras": )" + extras + "}}");
+  expect_refused(deep.string(), "nests arrays or objects more than 512 deep");
+}
+
 }  // namespace

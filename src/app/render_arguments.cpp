@@ -1,9 +1,12 @@
 #include "app/render_arguments.h"
 
+#include "app/whole_number_option.h"
 #include "look/look.h"
+#include "render/renderer.h"
 
 #include <algorithm>
-#include <cstdio>
+#include <charconv>
+#include <limits>
 #include <sstream>
 
 namespace limner::app {
@@ -12,10 +15,17 @@ void add_image_options(CLI::App& command, RenderArguments& arguments) {
   add_scene_arguments(command, arguments.scene);
   command.add_option("--size", arguments.size, "Image size, e.g. 1920x1080 (sets render.width and render.height).")
       ->type_name("WxH");
-  command.add_option("--spp", arguments.spp, "Samples per pixel (sets render.spp).")->type_name("N");
-  command.add_option("--seed", arguments.seed, "Sample seed (sets render.seed).")->type_name("N");
-  command.add_option("--threads", arguments.threads, "Worker threads; 0 = all cores. The image is identical for any value.")
-      ->type_name("N");
+  command.add_option("--spp", arguments.spp, "Samples per pixel (sets render.spp).")
+      ->type_name("N")
+      ->check(whole_number(1, std::numeric_limits<int>::max()));
+  command.add_option("--seed", arguments.seed, "Sample seed (sets render.seed).")
+      ->type_name("N")
+      ->check(whole_number(std::numeric_limits<long long>::min(), std::numeric_limits<long long>::max()));
+  command.add_option("--threads", arguments.threads,
+                     "Worker threads; 0 = all cores, at most " + std::to_string(kMaxRenderThreads) +
+                         ". The image is identical for any value.")
+      ->type_name("N")
+      ->check(whole_number(0, kMaxRenderThreads));
   command.add_option("--look", arguments.look, "Render every object with this look (phong, ...), ignoring its style's look.")
       ->type_name("NAME");
   command.add_option("--aov", arguments.aovs,
@@ -27,9 +37,14 @@ void add_image_options(CLI::App& command, RenderArguments& arguments) {
 std::vector<std::string> option_overrides(const RenderArguments& arguments) {
   std::vector<std::string> extra;
   if (!arguments.size.empty()) {
+    // from_chars, not sscanf's %d, whose overflow is undefined.
+    const std::string& text = arguments.size;
     int width = 0, height = 0;
-    char trailing = 0;
-    if (std::sscanf(arguments.size.c_str(), "%dx%d%c", &width, &height, &trailing) != 2)
+    const auto [width_end, width_error] = std::from_chars(text.data(), text.data() + text.size(), width);
+    const bool by = width_error == std::errc() && width_end < text.data() + text.size() && *width_end == 'x';
+    const auto [height_end, height_error] =
+        by ? std::from_chars(width_end + 1, text.data() + text.size(), height) : std::from_chars_result{width_end, std::errc::invalid_argument};
+    if (!by || height_error != std::errc() || height_end != text.data() + text.size())
       throw_input_error(SourceLocation{"--size " + arguments.size}, "--size must be WIDTHxHEIGHT, e.g. 1920x1080");
     extra.push_back("render.width=" + std::to_string(width));
     extra.push_back("render.height=" + std::to_string(height));

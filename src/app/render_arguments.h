@@ -25,6 +25,7 @@ struct RenderArguments {
   std::string progress = "auto";
   // Sequences.
   std::string frames;
+  bool frames_given = false;  // --frames was on the command line (even as "")
   bool skip_existing = false;
   std::optional<long long> index;
   std::optional<int> chunk;

@@ -5,6 +5,7 @@
 // after the first frame), rendered and written atomically.
 #include "app/commands.h"
 #include "app/render_arguments.h"
+#include "app/whole_number_option.h"
 
 #include "io/frame_list.h"
 #include "io/frame_path_pattern.h"
@@ -23,6 +24,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -161,7 +163,7 @@ int run_render(const RenderArguments& arguments) {
   const Animation animation = read_scene_animation(*base, overrides);
 
   std::vector<int> frames;
-  if (!arguments.frames.empty()) {
+  if (arguments.frames_given) {
     frames = parse_frame_list(arguments.frames, SourceLocation{"--frames " + arguments.frames});
   } else if (video) {
     for (int frame = animation.first_frame; frame <= animation.last_frame; ++frame) frames.push_back(frame);
@@ -294,7 +296,7 @@ std::function<int()> add_render_command(CLI::App& app) {
                       "multi-layer with AOVs), .tif (16-bit sRGB), .mp4 (H.264 video through ffmpeg).\n"
                       "For a sequence each run of '#' is the frame number zero-padded to its length\n"
                       "(shot.####.exr), as is printf's %04d. Default: SCENE-NAME.png in the current folder.");
-  command->add_option("--frames", arguments->frames,
+  CLI::Option* frames = command->add_option("--frames", arguments->frames,
                       "Frames to render: 1-48, 1,3,5-9, 1001-1100x4 (every 4th). Default: the scene's first frame;\n"
                       "for a video, every frame of the scene's animation.frames.")
       ->type_name("SPEC");
@@ -302,11 +304,13 @@ std::function<int()> add_render_command(CLI::App& app) {
                     "Skip frames whose file already exists, so an interrupted job resumes (frames are written\n"
                     "atomically: a file that exists is whole).");
   command->add_option("--chunk", arguments->chunk, "Render only one chunk of N frames of --frames (for render farms).")
-      ->type_name("N");
+      ->type_name("N")
+      ->check(whole_number(1, std::numeric_limits<int>::max()));
   command->add_option("--index", arguments->index,
                       "The chunk to render, 0-based: chunk I is elements [I*N, I*N+N) of the --frames list.\n"
                       "Default: $SLURM_ARRAY_TASK_ID, else $JOB_COMPLETION_INDEX (Kubernetes Indexed Jobs).")
-      ->type_name("I");
+      ->type_name("I")
+      ->check(whole_number(0, std::numeric_limits<long long>::max()));
   command->add_flag("--stats", arguments->stats,
                     "Report where the time went (load, prepare, render, write) and how often each mesh was prepared.");
   command->add_flag("-q,--quiet", arguments->quiet, "Print nothing but errors.");
@@ -324,7 +328,11 @@ std::function<int()> add_render_command(CLI::App& app) {
       "  limner render shot.json -o film.mp4\n"
       "Exit codes: 0 done, 2 bad input or usage (nothing written; retrying cannot help), 1 a failure while\n"
       "rendering (worth retrying). Animation and sequences: docs/animation.md; render farms: docs/farm.md");
-  return [arguments] { return run_render(*arguments); };
+  return [arguments, frames] {
+    // --frames "" is an empty list (an error), not the default frame.
+    arguments->frames_given = frames->count() > 0;
+    return run_render(*arguments);
+  };
 }
 
 }  // namespace limner::app

@@ -2,6 +2,8 @@
 // parameter and save the result as a scene file that `limner render` renders
 // to the same pixels (src/serve, docs/serve.md).
 #include "app/commands.h"
+#include "app/whole_number_option.h"
+#include "render/renderer.h"
 
 #include "serve/preview_server.h"
 #include "serve/preview_session.h"
@@ -106,7 +108,9 @@ std::function<int()> add_serve_command(CLI::App& app) {
                       "Scene file (.json, .gltf/.glb, or a mesh file). Omitted: the built-in demo scene.\n"
                       "Save writes into this file's folder (for the demo: the current folder), and the\n"
                       "server reads no file outside it (see --root).");
-  command->add_option("--port", arguments->port, "TCP port (default 8080; 0 picks a free one).")->type_name("N");
+  command->add_option("--port", arguments->port, "TCP port (default 8080; 0 picks a free one).")
+      ->type_name("N")
+      ->check(whole_number(0, 65535));
   command->add_option("--host", arguments->host,
                       "Address to listen on (default 127.0.0.1, this machine only). 0.0.0.0 makes the page\n"
                       "reachable from other machines: anyone who can reach it can edit and save the scene.")
@@ -114,13 +118,17 @@ std::function<int()> add_serve_command(CLI::App& app) {
   command->add_option("--preview-size", arguments->preview_size,
                       "Longest side of the full preview in pixels (default 640); the scene's own size if smaller.\n"
                       "Lower levels are 1/8, 1/4 and 1/2 of it.")
-      ->type_name("PIXELS");
+      ->type_name("PIXELS")
+      ->check(whole_number(16, 8192));
   command->add_option("--root", arguments->root,
                       "Let the scene read files (meshes, imports, brushes) from this folder and below, for a\n"
                       "scene that names ../assets/...; it must hold the scene's folder. Save still writes\n"
                       "only into the scene's own folder. Default: the scene's folder.")
       ->type_name("FOLDER");
-  command->add_option("--threads", arguments->threads, "Render threads; 0 = all cores (default).")->type_name("N");
+  command->add_option("--threads", arguments->threads,
+                      "Render threads; 0 = all cores (default), at most " + std::to_string(kMaxRenderThreads) + ".")
+      ->type_name("N")
+      ->check(whole_number(0, kMaxRenderThreads));
   command->add_flag("-q,--quiet", arguments->quiet, "Print only the URL line.");
   command->footer(
       "Examples:\n"

@@ -5,6 +5,7 @@
 // instead of in every task.
 #include "app/commands.h"
 #include "app/render_arguments.h"
+#include "app/whole_number_option.h"
 
 #include "io/atomic_file.h"
 #include "io/child_process.h"
@@ -19,6 +20,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <memory>
 
 namespace limner::app {
@@ -146,7 +148,8 @@ std::function<int()> add_submit_command(CLI::App& app) {
       ->type_name("PATTERN");
   slurm->add_option("--frames", arguments->render.frames, "Frames to render: 1-48, 1,3,5-9, 1001-1100x4.")->type_name("SPEC");
   slurm->add_option("--chunk", arguments->render.chunk, "Frames per array task: task i renders list elements [i*N, i*N+N).")
-      ->type_name("N");
+      ->type_name("N")
+      ->check(whole_number(1, std::numeric_limits<int>::max()));
   slurm->add_option("--partition", arguments->partition, "Slurm partition (default: the cluster's default).")->type_name("P");
   slurm->add_option("--job-name", arguments->job_name, "Slurm job name (default: limner-SCENE-NAME).")->type_name("NAME");
   slurm->add_option("--sbatch", arguments->sbatch_options,

@@ -247,6 +247,10 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 }  // namespace
 
 ImageBuffer render_image(const RenderScene& scene, const RenderOptions& options, RenderStats* stats) {
+  if (options.threads < 0 || options.threads > kMaxRenderThreads)
+    throw_input_error(SourceLocation{"threads"}, "the thread count must be from 0 (all cores) to " +
+                                                     std::to_string(kMaxRenderThreads) + ", got " +
+                                                     std::to_string(options.threads));
   const auto start = std::chrono::steady_clock::now();
   const ImageSettings image = image_settings(scene, options);
   const RenderSettings& settings = image.settings;

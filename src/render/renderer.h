@@ -14,8 +14,12 @@
 
 namespace limner {
 
+// More threads than any machine has cores: beyond it TBB's arena fails
+// (65537 threads crashed its teardown), and oversubscription never helps.
+inline constexpr int kMaxRenderThreads = 1024;
+
 struct RenderOptions {
-  int threads = 0;       // 0 = all cores
+  int threads = 0;       // 0 = all cores, at most kMaxRenderThreads
   uint32_t frame = 0;    // seeds the samples together with render.seed
   std::vector<std::string> aovs;  // AOV names asked for (N, P, Z, uv, objectid, or a look's)
   // Called from worker threads with the number of pixels finished since the last call.

@@ -94,6 +94,23 @@ TEST_F(BadInputCampaign, AGltfNodeFarAwayIsRefused) {
   expect_refused(gltf.write_gltf(folder_ / "far.gltf").string(), "within ±1e12");
 }
 
+TEST_F(BadInputCampaign, CommandLineNumbersAreCheckedWithTheirRange) {
+  const fs::path scene = file("scene.json", kSmallScene);
+  expect_refused(scene.string() + " --spp 99999999999", "--spp: must be a whole number from 1 to 2147483647");
+  expect_refused(scene.string() + " --spp 1.5", "--spp: must be a whole number");
+  expect_refused(scene.string() + " --threads 65537", "--threads: must be a whole number from 0 to 1024");
+  expect_refused(scene.string() + " --threads -1", "--threads");
+  expect_refused(scene.string() + " --size 99999999999x10", "--size must be WIDTHxHEIGHT");
+  expect_refused(scene.string() + " --frames ''", "frame list '': it is empty");
+}
+
+TEST_F(BadInputCampaign, ThreadCountsUpToTheLimitRender) {
+  const fs::path scene = file("scene.json", kSmallScene);
+  const CommandResult result = limner("render " + scene.string() + " --threads 1024 -o " + (folder_ / "a.png").string() + " -q");
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_TRUE(fs::exists(folder_ / "a.png"));
+}
+
 // ---- files that are not what they claim ---------------------------------
 
 TEST_F(BadInputCampaign, AFifoIsRefusedNotReadForever) {

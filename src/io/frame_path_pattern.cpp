@@ -1,6 +1,7 @@
 #include "io/frame_path_pattern.h"
 
-#include <cstdio>
+#include <cstdint>
+#include <cstdlib>
 
 namespace limner {
 
@@ -56,8 +57,11 @@ std::filesystem::path FramePathPattern::path_for(int frame) const {
       out += piece.literal;
       continue;
     }
-    char digits[32];
-    std::snprintf(digits, sizeof digits, "%0*d", piece.width, frame);
+    // printf's %0*d, without a buffer that a run of 32 or more '#' would overflow.
+    const std::string digits = std::to_string(std::abs(int64_t(frame)));
+    const size_t sign = frame < 0 ? 1 : 0;
+    if (sign) out += '-';
+    if (size_t(piece.width) > digits.size() + sign) out.append(size_t(piece.width) - digits.size() - sign, '0');
     out += digits;
   }
   return out;

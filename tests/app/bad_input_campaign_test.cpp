@@ -132,4 +132,16 @@ TEST_F(BadInputCampaign, AGltfNestedTwentyThousandDeepIsRefusedBeforeTinygltf) {
   expect_refused(deep.string(), "nests arrays or objects more than 512 deep");
 }
 
+// ---- output names ---------------------------------------------------------
+
+TEST_F(BadInputCampaign, ALongFrameNumberRunNamesEveryFrameApart) {
+  const fs::path scene = file("scene.json", kSmallScene);
+  const std::string hashes(40, '#');
+  const CommandResult result =
+      limner("render " + scene.string() + " --frames 1-2 -q -o " + (folder_ / ("f." + hashes + ".png")).string());
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_TRUE(fs::exists(folder_ / ("f." + std::string(39, '0') + "1.png")));
+  EXPECT_TRUE(fs::exists(folder_ / ("f." + std::string(39, '0') + "2.png")));
+}
+
 }  // namespace

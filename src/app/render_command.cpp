@@ -4,6 +4,7 @@
 // view-independent preparation of its meshes comes from process-wide caches
 // after the first frame), rendered and written atomically.
 #include "app/commands.h"
+#include "app/interrupt.h"
 #include "app/render_arguments.h"
 #include "app/whole_number_option.h"
 
@@ -11,6 +12,7 @@
 #include "io/frame_path_pattern.h"
 #include "io/image_writer.h"
 #include "io/progress.h"
+#include "io/stale_temporaries.h"
 #include "io/video_encoder.h"
 #include "look/surface_preparation.h"
 #include "render/render_mesh_cache.h"
@@ -128,7 +130,27 @@ class FrameProgress {
   std::atomic<int64_t> reported_{0};
 };
 
+// --skip-existing resumes a sequence: the temporaries a killed run left of its frames go first.
+void remove_stale_temporaries_of(const std::vector<int>& frames, const FramePathPattern& pattern, bool quiet) {
+  std::vector<fs::path> paths;
+  paths.reserve(frames.size());
+  for (const int frame : frames) paths.push_back(pattern.path_for(frame));
+  const size_t removed = remove_stale_temporaries(paths);
+  if (removed > 0 && !quiet)
+    std::cerr << "limner: removed " << removed << " temporary " << (removed == 1 ? "file" : "files")
+              << " that an interrupted run left\n";
+}
+
+// Stopped by SIGINT/SIGTERM between or inside frames: every frame written is
+// whole, the one in progress left nothing; 128 + the signal, as a shell reports it.
+int report_interrupt(int signal, int rendered, size_t planned) {
+  std::cerr << "\nlimner: stopped by " << interrupt_name(signal) << " after " << rendered << " of " << planned
+            << (planned == 1 ? " frame" : " frames") << "; no partial file is left (resume with --skip-existing)\n";
+  return 128 + signal;
+}
+
 int run_render(const RenderArguments& arguments) {
+  catch_interrupts();
   const auto job_start = std::chrono::steady_clock::now();
   const std::vector<std::string> extra = option_overrides(arguments);
   std::vector<std::string> overrides = arguments.scene.sets;
@@ -194,6 +216,7 @@ int run_render(const RenderArguments& arguments) {
   };
   std::vector<size_t> to_render;
   SequenceStats stats;
+  if (arguments.skip_existing && !video) remove_stale_temporaries_of(frames, pattern, arguments.quiet);
   for (size_t i = 0; i < frames.size(); ++i) {
     std::error_code error;
     if (arguments.skip_existing && fs::exists(frame_path(i), error)) ++stats.skipped;
@@ -213,6 +236,7 @@ int run_render(const RenderArguments& arguments) {
   bool aovs_checked = false;
   Rgb video_background = Rgb(1.0f, 1.0f, 1.0f);  // the first frame's, for padding an odd size
   for (const size_t position : to_render) {
+    if (interrupt_signal()) break;
     const int frame = frames[position];
     const fs::path path = frame_path(position);
     auto start = std::chrono::steady_clock::now();
@@ -234,9 +258,16 @@ int run_render(const RenderArguments& arguments) {
     options.frame = animation.sample_frame(frame);
     options.aovs = video ? std::vector<std::string>{} : aovs;
     options.on_progress = [&frame_progress](int64_t pixels) { frame_progress.advance(pixels); };
+    options.cancelled = [] { return interrupt_signal() != 0; };
     RenderStats render_stats;
     start = std::chrono::steady_clock::now();
-    const ImageBuffer image = render_image(render_scene, options, &render_stats);
+    std::optional<ImageBuffer> rendered;
+    try {
+      rendered.emplace(render_image(render_scene, options, &render_stats));
+    } catch (const RenderCancelled&) {
+      break;  // SIGINT or SIGTERM: nothing of this frame was written
+    }
+    const ImageBuffer& image = *rendered;
     frame_progress.finish();
     stats.render += seconds_since(start);
 
@@ -265,6 +296,7 @@ int run_render(const RenderArguments& arguments) {
       if (progress.mode() != ProgressMode::Bar || to_render.size() == 1) std::cerr << summary.str() << "\n";
     }
   }
+  if (const int signal = interrupt_signal()) return report_interrupt(signal, stats.rendered, to_render.size());
   progress.finish();
 
   if (video) {
@@ -302,7 +334,8 @@ std::function<int()> add_render_command(CLI::App& app) {
       ->type_name("SPEC");
   command->add_flag("--skip-existing", arguments->skip_existing,
                     "Skip frames whose file already exists, so an interrupted job resumes (frames are written\n"
-                    "atomically: a file that exists is whole).");
+                    "atomically: a file that exists is whole). Temporary files a killed run left of these\n"
+                    "frames are removed.");
   command->add_option("--chunk", arguments->chunk, "Render only one chunk of N frames of --frames (for render farms).")
       ->type_name("N")
       ->check(whole_number(1, std::numeric_limits<int>::max()));
@@ -327,7 +360,8 @@ std::function<int()> add_render_command(CLI::App& app) {
       "  limner render shot.json --frames 1001-1100 --chunk 10 --index 3 -o frames/shot.####.exr\n"
       "  limner render shot.json -o film.mp4\n"
       "Exit codes: 0 done, 2 bad input or usage (nothing written; retrying cannot help), 1 a failure while\n"
-      "rendering (worth retrying). Animation and sequences: docs/animation.md; render farms: docs/farm.md");
+      "rendering (worth retrying), 130/143 stopped by SIGINT/SIGTERM (no partial file left).\n"
+      "Animation and sequences: docs/animation.md; render farms: docs/farm.md; bad input and signals: docs/reliability.md");
   return [arguments, frames] {
     // --frames "" is an empty list (an error), not the default frame.
     arguments->frames_given = frames->count() > 0;

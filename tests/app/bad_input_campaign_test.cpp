@@ -144,4 +144,73 @@ TEST_F(BadInputCampaign, ALongFrameNumberRunNamesEveryFrameApart) {
   EXPECT_TRUE(fs::exists(folder_ / ("f." + std::string(39, '0') + "2.png")));
 }
 
+// ---- signals ----------------------------------------------------------------
+
+// A sequence slow enough to be caught mid-frame: 24 frames of 320×240 at 64 spp.
+const char* kSlowScene = R"({
+  "render": {"width": 320, "height": 240, "spp": 64},
+  "objects": [{"mesh": "builtin:teapot", "subdivision": 1}]
+})";
+
+bool temporaries_in(const fs::path& folder) {
+  for (const auto& entry : fs::directory_iterator(folder))
+    if (entry.path().filename().string().find(".limner-tmp-") != std::string::npos) return true;
+  return false;
+}
+
+// Starts limner in the background, waits for its first frame, sends `signal`
+// and returns the exit status as the shell reports it (128 + N for a death by signal N).
+int interrupt_sequence(const fs::path& scene, const fs::path& frames, int signal) {
+  const pid_t child = ::fork();
+  if (child == 0) {
+    const std::string pattern = (frames / "f.####.png").string();
+    ::execl(limner_binary().c_str(), "limner", "render", scene.c_str(), "--frames", "1-24", "-q", "-o", pattern.c_str(),
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!fs::exists(frames / "f.0001.png") && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));  // well into the next frame
+  ::kill(child, signal);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+TEST_F(BadInputCampaign, SigintAndSigtermStopASequenceCleanly) {
+  const fs::path scene = file("slow.json", kSlowScene);
+  for (const int signal : {SIGINT, SIGTERM}) {
+    const fs::path frames = folder_ / ("frames-" + std::to_string(signal));
+    fs::create_directories(frames);
+    EXPECT_EQ(interrupt_sequence(scene, frames, signal), 128 + signal);
+    EXPECT_TRUE(fs::exists(frames / "f.0001.png"));
+    EXPECT_FALSE(fs::exists(frames / "f.0024.png")) << "the signal came too late to test anything";
+    EXPECT_FALSE(temporaries_in(frames)) << "signal " << signal;
+  }
+}
+
+TEST_F(BadInputCampaign, AResumedSequenceRemovesTheTemporariesOfDeadRunsOnly) {
+  const fs::path scene = file("scene.json", kSmallScene);
+  const fs::path frames = folder_ / "frames";
+  fs::create_directories(frames);
+  // What kill -9 leaves: a temporary of frame 2 owned by a process that is gone.
+  const pid_t gone = ::fork();
+  if (gone == 0) ::_exit(0);
+  ::waitpid(gone, nullptr, 0);
+  const fs::path stale = frames / (".f.0002.limner-tmp-" + std::to_string(gone) + "-0.png");
+  const fs::path live = frames / (".f.0003.limner-tmp-" + std::to_string(::getpid()) + "-0.png");  // this process runs
+  const fs::path foreign = frames / (".g.0002.limner-tmp-" + std::to_string(gone) + "-0.png");    // another pattern
+  for (const fs::path& path : {stale, live, foreign}) std::ofstream(path) << "partial";
+  const CommandResult result =
+      limner("render " + scene.string() + " --frames 1-3 --skip-existing -o " + (frames / "f.####.png").string() +
+             " --progress none");
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_FALSE(fs::exists(stale));
+  EXPECT_TRUE(fs::exists(live));
+  EXPECT_TRUE(fs::exists(foreign));
+  EXPECT_NE(result.output.find("removed 1 temporary file"), std::string::npos) << result.output;
+  for (const char* name : {"f.0001.png", "f.0002.png", "f.0003.png"}) EXPECT_TRUE(fs::exists(frames / name)) << name;
+}
+
 }  // namespace

@@ -63,6 +63,10 @@ bool parse_body(const httplib::Request& request, httplib::Response& response, Or
   } catch (const nlohmann::json::type_error& error) {
     send_error(response, 400, std::string("the request body is not valid UTF-8: ") + error.what());
     return false;
+  } catch (const nlohmann::json::out_of_range& error) {
+    // 1e999: JSON allows it, a double cannot hold it (nlohmann reports "number overflow").
+    send_error(response, 400, std::string("the request body has a number out of range: ") + error.what());
+    return false;
   }
   if (!body.is_object()) {
     send_error(response, 400, "the request body must be a JSON object");

@@ -135,6 +135,14 @@ TEST_F(ServeUnderAttack, OnlyRealLoopbackAddressesPassTheHostCheck) {
   }
 }
 
+TEST_F(ServeUnderAttack, ANumberOutOfDoubleRangeIsA400) {
+  start(small_demo());
+  std::string answer;
+  EXPECT_EQ(post_text(R"({"document": {"render": {"width": 1e999}}})", &answer), 400) << answer;
+  EXPECT_NE(answer.find("out of range"), std::string::npos) << answer;
+  EXPECT_TRUE(alive());
+}
+
 // A camera at 1e19 or an orthographic view 1e30 high aborted inside Embree and took the server down.
 TEST_F(ServeUnderAttack, CoordinatesBeyondWhatCanBeTracedAreA400AndTheServerStaysUp) {
   start(small_demo());

@@ -89,6 +89,12 @@ std::optional<double> float_limit(float limit) {
   return number.get<double>();
 }
 
+// A file cannot hold NaN or infinity (JSON has no such numbers), but a value
+// made by code can: an animation track interpolating between ±1e308 overflows.
+void check_finite(const Parameters& self, const std::string& key, double number) {
+  if (!std::isfinite(number)) self.fail(key, key + " must be a finite number, got " + std::to_string(number));
+}
+
 }  // namespace
 
 Parameters::Parameters(std::shared_ptr<JsonDocument> document, JsonPointer pointer)
@@ -128,6 +134,7 @@ double Parameters::get_number(const std::string& key, double fallback, double mi
   if (!value) return fallback;
   if (!value->is_number()) fail(key, key + " must be a number, got " + describe(*value));
   const double number = value->get<double>();
+  check_finite(*this, key, number);
   if (number < min || number > max)
     fail(key, range_message(key, format_number(min), format_number(max), std::isfinite(min), std::isfinite(max),
                             number < min, *value));
@@ -140,6 +147,7 @@ float Parameters::get_float(const std::string& key, float fallback, float min, f
   if (!value) return fallback;
   if (!value->is_number()) fail(key, key + " must be a number, got " + describe(*value));
   const double number = value->get<double>();
+  check_finite(*this, key, number);
   if (std::abs(number) > std::numeric_limits<float>::max())
     fail(key, key + " is out of range for a 32-bit float, got " + describe(*value));
   // Compare in float: a documented bound such as 0.05 must accept the JSON 0.05,
@@ -170,7 +178,8 @@ int Parameters::get_int(const std::string& key, int fallback, int min, int max) 
     integer = value->get<std::int64_t>();
   } else {
     const double number = value->get<double>();
-    if (number != std::floor(number)) fail(key, key + " must be an integer, got " + describe(*value));
+    if (!std::isfinite(number) || number != std::floor(number))
+      fail(key, key + " must be an integer, got " + describe(*value));
     // Compare as doubles first: the cast below is undefined outside int64.
     if (number < min) out_of_range(true);
     if (number > max) out_of_range(false);
@@ -229,7 +238,7 @@ std::array<float, N> read_floats(const JsonDocument& document, const JsonPointer
     if (!element.is_number())
       throw_input_error(document.locate(element_pointer), name + " must be a number, got " + describe(element));
     const double number = element.get<double>();
-    if (std::abs(number) > std::numeric_limits<float>::max())
+    if (!std::isfinite(number) || std::abs(number) > std::numeric_limits<float>::max())
       throw_input_error(document.locate(element_pointer),
                         name + " is out of range for a 32-bit float, got " + describe(element));
     numbers[static_cast<std::size_t>(i)] = static_cast<float>(number);

@@ -85,7 +85,8 @@ Animation read_animation(const std::shared_ptr<JsonDocument>& document) {
         if (!pair.is_array() || pair.size() != 2 || !pair[0].is_number())
           throw_input_error(key.where, "a key must be [frame, value], e.g. [1, 0.5] or [24, [0, 90, 0]]");
         key.frame = pair[0].get<double>();
-        if (!std::isfinite(key.frame)) throw_input_error(key.where, "a key's frame must be a finite number");
+        // The range of frame numbers (animation.frames, --frames): a key beyond it could never be reached.
+        if (!(std::abs(key.frame) <= 1e9)) throw_input_error(key.where, "a key's frame must lie within ±1e9");
         key.value = pair[1];
         keyframes.push_back(std::move(key));
       }

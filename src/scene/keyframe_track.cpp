@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace limner {
 
@@ -11,8 +12,11 @@ namespace {
 
 std::string describe_frame(double frame) {
   const double whole = std::round(frame);
-  if (whole == frame) return std::to_string(static_cast<long long>(whole));
-  return std::to_string(frame);
+  // Whole frames as integers; the cast is defined only well inside long long's range.
+  if (whole == frame && std::abs(whole) < 1e15) return std::to_string(static_cast<long long>(whole));
+  std::ostringstream text;
+  text << frame;
+  return text.str();
 }
 
 bool is_number_array(const Json& value) {

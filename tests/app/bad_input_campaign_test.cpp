@@ -94,6 +94,16 @@ TEST_F(BadInputCampaign, AGltfNodeFarAwayIsRefused) {
   expect_refused(gltf.write_gltf(folder_ / "far.gltf").string(), "within ±1e12");
 }
 
+TEST_F(BadInputCampaign, IntegerKeysRefuseFractionsAndStrings) {
+  expect_refused(file("string.json", R"({"render": {"width": "32"}, "objects": [{"mesh": "builtin:sphere"}]})").string(),
+                 "width must be an integer");
+  expect_refused(file("fraction.json", R"({"render": {"width": 1.5}, "objects": [{"mesh": "builtin:sphere"}]})").string(),
+                 "width must be an integer");
+  const fs::path scene = file("scene.json", kSmallScene);
+  expect_refused(scene.string() + " --set render.width=1.5", "width must be an integer");
+  expect_refused(scene.string() + " --set 'render.height=\"32\"'", "height must be an integer");
+}
+
 TEST_F(BadInputCampaign, CommandLineNumbersAreCheckedWithTheirRange) {
   const fs::path scene = file("scene.json", kSmallScene);
   expect_refused(scene.string() + " --spp 99999999999", "--spp: must be a whole number from 1 to 2147483647");
@@ -109,6 +119,14 @@ TEST_F(BadInputCampaign, ThreadCountsUpToTheLimitRender) {
   const CommandResult result = limner("render " + scene.string() + " --threads 1024 -o " + (folder_ / "a.png").string() + " -q");
   EXPECT_EQ(result.exit_code, 0) << result.output;
   EXPECT_TRUE(fs::exists(folder_ / "a.png"));
+}
+
+TEST_F(BadInputCampaign, KeyFramesBeyondTheFrameRangeAreRefusedReadably) {
+  for (const char* frame : {"1e308", "-1e308"}) {
+    const fs::path scene = file("keys.json", std::string(R"({"objects": [{"mesh": "builtin:sphere"}],
+      "animation": {"tracks": [{"path": "render.spp", "keys": [[)") + frame + R"(, 1], [1e308, 2]]}]}})");
+    expect_refused(scene.string(), "a key's frame must lie within ±1e9");
+  }
 }
 
 // ---- files that are not what they claim ---------------------------------

@@ -303,5 +303,21 @@ TEST(Parameters, DefaultConstructedIsAnEmptyObject) {
   EXPECT_NO_THROW(params.finish());
 }
 
+// A document made by code (an animation track interpolating between ±1e308)
+// can hold what no JSON file can: infinity and NaN. No getter lets them through.
+TEST(Parameters, NonFiniteValuesMadeByCodeAreRefused) {
+  for (const double bad : {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                           std::numeric_limits<double>::quiet_NaN()}) {
+    Json object = Json::object();
+    object["x"] = bad;
+    object["v"] = Json::array({0.0, bad, 0.0});
+    const Parameters params(JsonDocument::from_json(object, "made.json"), JsonPointer());
+    EXPECT_TRUE(contains(error_from([&] { params.get_number("x", 0.0); }).message(), "x must be a finite number"));
+    EXPECT_TRUE(contains(error_from([&] { params.get_float("x", 0.0f); }).message(), "x must be a finite number"));
+    EXPECT_TRUE(contains(error_from([&] { params.get_int("x", 0); }).message(), "x must be an integer"));
+    EXPECT_TRUE(contains(error_from([&] { params.get_vec3("v", Vec3f::Zero()); }).message(), "v[1]"));
+  }
+}
+
 }  // namespace
 }  // namespace limner

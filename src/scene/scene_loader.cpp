@@ -4,6 +4,7 @@
 
 #include "core/file_confinement.h"
 #include "core/regular_file.h"
+#include "geometry/subdivision_budget.h"
 
 #include "scene/animation.h"
 #include "scene/builtin_meshes.h"
@@ -237,6 +238,7 @@ void read_objects(const Parameters& root, const JsonDocument& document, MeshFile
                    const std::string& source) {
       ObjectDesc object;
       object.name = name.empty() ? default_name : name;
+      check_subdivision_budget(triangles->triangles.size(), subdivision, "'" + object.name + "'", p.location("subdivision"));
       object.mesh = std::move(triangles);
       object.mesh_source = source;
       object.transform = transform * local;

@@ -129,6 +129,12 @@ TEST_F(BadInputCampaign, KeyFramesBeyondTheFrameRangeAreRefusedReadably) {
   }
 }
 
+TEST_F(BadInputCampaign, SubdivisionBeyondTheMemoryBudgetNamesTheLevelAndTheEstimate) {
+  const fs::path scene = file("deep.json", R"({"objects": [{"mesh": "builtin:teapot",
+      "subdivision": 6}]})");
+  expect_refused(scene.string(), "deep.json:2:7: error: subdivision level 6 of 'teapot'");
+}
+
 // ---- files that are not what they claim ---------------------------------
 
 TEST_F(BadInputCampaign, AFifoIsRefusedNotReadForever) {

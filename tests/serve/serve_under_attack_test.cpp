@@ -165,5 +165,78 @@ TEST_F(ServeUnderAttack, CoordinatesBeyondWhatCanBeTracedAreA400AndTheServerStay
   EXPECT_EQ(image->status, 200);
 }
 
+// Every key the schema lists as a number (or vector) gets a string that
+// looks like a number, a number far out of float range, and (for integers) a
+// fraction: each edit is refused with a 400 naming the key, and the server
+// stays up and keeps the scene it had.
+TEST_F(ServeUnderAttack, AMalformedNumberInEveryEditableKeyIsA400) {
+  start(small_demo());
+  const OrderedJson description = describe();
+  const uint64_t generation = description["generation"].get<uint64_t>();
+  int keys = 0;
+  for (const OrderedJson& entry : description["schema"]) {
+    const std::string type = entry.value("type", "");
+    const bool integer = type == "integer", number = type == "number" || integer, vector = type == "vec3" || type == "vec2";
+    if (!number && !vector) continue;
+    const OrderedJson::json_pointer pointer(entry["path"].get<std::string>());
+    std::vector<OrderedJson> bad = {"12abc", 1e300};
+    if (integer) bad.push_back(1.5);
+    if (vector) bad = {OrderedJson::array({"1", 0, 0}), OrderedJson::array({1e300, 0, 0}), OrderedJson::array({0, 0})};
+    for (const OrderedJson& value : bad) {
+      OrderedJson scene = description["document"];
+      scene[pointer] = value;
+      std::string answer;
+      const int status = post_scene(scene, &answer);
+      // 1e300 fits a double: a key read as one without bounds may take it,
+      // but then only as a 200; nothing may be a 500 or a dropped connection.
+      if (value.is_number() && value.get<double>() == 1e300 && type == "number" && status == 200) continue;
+      EXPECT_EQ(status, 400) << entry["path"] << " = " << value.dump() << ": " << answer;
+      if (status == 400) EXPECT_NE(OrderedJson::parse(answer)["location"], nullptr) << answer;
+    }
+    ++keys;
+  }
+  EXPECT_GT(keys, 20) << "the schema lists too few numeric keys for this test to mean much";
+  ASSERT_TRUE(alive());
+  EXPECT_LE(describe()["generation"].get<uint64_t>(), generation + uint64_t(keys));
+}
+
+// Edits arrive while a slow preview renders: each is taken (200) or found
+// stale (409), the render finishes or is cancelled (200 or 409), and the
+// server then describes the last accepted edit.
+TEST_F(ServeUnderAttack, EditsRacingARenderAreTakenOrRefusedCleanly) {
+  OrderedJson slow = small_demo();
+  slow["render"]["width"] = 320;
+  slow["render"]["height"] = 240;
+  slow["render"]["spp"] = 16;
+  start(slow);
+  const uint64_t generation = describe()["generation"].get<uint64_t>();
+  const int full_level = int(describe()["levels"].size()) - 1;
+  std::atomic<int> render_status{0};
+  std::thread render([&] {
+    const httplib::Result image = client()->Get(
+        ("/api/preview?generation=" + std::to_string(generation) + "&level=" + std::to_string(full_level)).c_str());
+    render_status = image ? image->status : 0;
+  });
+  std::vector<std::thread> editors;
+  std::atomic<int> accepted{0}, failures{0};
+  for (int e = 0; e < 6; ++e)
+    editors.emplace_back([&, e] {
+      OrderedJson edit = slow;
+      edit["render"]["spp"] = 1 + e;
+      const int status = post_scene(edit);
+      if (status == 200) ++accepted;
+      else if (status != 409) ++failures;
+    });
+  for (std::thread& editor : editors) editor.join();
+  render.join();
+  EXPECT_EQ(failures.load(), 0);
+  EXPECT_GE(accepted.load(), 1);
+  EXPECT_TRUE(render_status == 200 || render_status == 409) << render_status;
+  const OrderedJson after = describe();
+  EXPECT_EQ(after["generation"].get<uint64_t>(), generation + uint64_t(accepted.load()));
+  EXPECT_GE(after["render_size"]["spp"].get<int>(), 1);
+  EXPECT_LE(after["render_size"]["spp"].get<int>(), 6);
+}
+
 }  // namespace
 }  // namespace limner

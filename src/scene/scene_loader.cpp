@@ -3,6 +3,8 @@
 #include "core/parameter_recorder.h"
 
 #include "core/file_confinement.h"
+#include "core/regular_file.h"
+#include "geometry/subdivision_budget.h"
 
 #include "scene/animation.h"
 #include "scene/builtin_meshes.h"
@@ -111,9 +113,10 @@ CameraDesc read_camera(const Parameters& p) {
   camera.look_at = p.get_vec3("look_at", camera.look_at);
   camera.up = p.get_vec3("up", camera.up);
   camera.name = p.get_string("name", "");
-  const Vec3f forward = camera.look_at - camera.position;
-  if (forward.norm() < 1e-9f) p.fail("look_at", "camera look_at must differ from its position");
-  if (camera.up.norm() < 1e-9f || forward.normalized().cross(camera.up.normalized()).norm() < 1e-6f)
+  // In double: the difference of two floats near ±3.4e38 overflows a float.
+  const Eigen::Vector3d forward = camera.look_at.cast<double>() - camera.position.cast<double>();
+  if (forward.norm() < 1e-9) p.fail("look_at", "camera look_at must differ from its position");
+  if (camera.up.norm() < 1e-9f || forward.normalized().cross(camera.up.cast<double>().normalized()).norm() < 1e-6)
     p.fail("up", "camera up must not be zero or parallel to the viewing direction");
   p.finish();
   return camera;
@@ -235,6 +238,7 @@ void read_objects(const Parameters& root, const JsonDocument& document, MeshFile
                    const std::string& source) {
       ObjectDesc object;
       object.name = name.empty() ? default_name : name;
+      check_subdivision_budget(triangles->triangles.size(), subdivision, "'" + object.name + "'", p.location("subdivision"));
       object.mesh = std::move(triangles);
       object.mesh_source = source;
       object.transform = transform * local;
@@ -402,9 +406,7 @@ SceneDesc load_scene_document(std::shared_ptr<JsonDocument> document, const std:
 
 std::shared_ptr<JsonDocument> read_scene_document(const fs::path& file) {
   const SourceLocation where{file.string()};
-  std::error_code error;
-  if (!fs::exists(file, error)) throw_input_error(where, "cannot read scene '" + file.string() + "': no such file");
-  if (fs::is_directory(file, error)) throw_input_error(where, "cannot read scene '" + file.string() + "': it is a folder");
+  require_regular_file(file, where, "scene");
   if (is_json(file)) return JsonDocument::parse_file(file);
   // A glTF or mesh file: a scene of just that file, framed automatically when it has no camera.
   Json scene = Json::object();

@@ -13,6 +13,7 @@ find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
 endif()
+include(cmake/sanitizers.cmake)
 
 find_package(embree 3 REQUIRED)
 # Debian's OpenSubdivConfig.cmake names static libraries the package does not
@@ -75,6 +76,7 @@ list(APPEND LIMNER_SOURCES ${LIMNER_WEB_ASSETS_CPP})
 add_library(limner_lib STATIC ${LIMNER_SOURCES})
 target_include_directories(limner_lib PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_options(limner_lib PRIVATE -Wall -Wextra)
+limner_precompile_headers(limner_lib)
 target_link_libraries(limner_lib PUBLIC
   embree OpenSubdiv::osdCPU TinyGLTF::TinyGLTF assimp::assimp
   OpenEXR::OpenEXR PNG::PNG JPEG::JPEG TIFF::TIFF
@@ -85,19 +87,23 @@ add_executable(limner ${LIMNER_APP_SOURCES})
 target_link_libraries(limner PRIVATE limner_lib CLI11::CLI11)
 target_compile_definitions(limner PRIVATE LIMNER_VERSION="${PROJECT_VERSION}")
 set_target_properties(limner PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+limner_precompile_headers(limner)
 
 enable_testing()
 file(GLOB_RECURSE LIMNER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*_test.cpp)
 add_executable(limner_tests ${LIMNER_TEST_SOURCES} ${CMAKE_SOURCE_DIR}/tests/support/test_paths.cpp)
 target_link_libraries(limner_tests PRIVATE limner_lib GTest::gtest GTest::gtest_main)
 target_include_directories(limner_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+limner_precompile_headers(limner_tests <gtest/gtest.h>)
 # Only test_paths.cpp sees the build's paths, so the other test files compile
 # the same in every checkout.
 set_source_files_properties(${CMAKE_SOURCE_DIR}/tests/support/test_paths.cpp PROPERTIES COMPILE_DEFINITIONS
-  "LIMNER_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\";LIMNER_BINARY=\"$<TARGET_FILE:limner>\"")
+  "LIMNER_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\";LIMNER_BINARY=\"$<TARGET_FILE:limner>\"" SKIP_PRECOMPILE_HEADERS ON)
 add_dependencies(limner_tests limner)
 include(GoogleTest)
 gtest_discover_tests(limner_tests DISCOVERY_TIMEOUT 60)
+# fuzz/: with LIMNER_FUZZ (cmake/sanitizers.cmake), its targets and their replay tests.
+limner_add_fuzz_targets()
 
 # The preview page end to end in headless Chromium (tests/e2e, playwright-core
 # from npm, installed by scripts/install-deps.sh).
@@ -109,7 +115,11 @@ if(NODE_EXECUTABLE)
 endif()
 
 # One benchmark program per bench/*.cpp file (limner_bench_<name>); `make bench` runs them all.
-file(GLOB LIMNER_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
+# A sanitizer build's timings mean nothing, so it builds none.
+set(LIMNER_BENCH_SOURCES "")
+if(NOT LIMNER_SANITIZE)
+  file(GLOB LIMNER_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
+endif()
 foreach(source ${LIMNER_BENCH_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(limner_bench_${name} ${source})

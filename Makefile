@@ -3,7 +3,8 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 SETUP_STAMP := $(BUILD)/.deps-installed
 
-.PHONY: all setup configure build demo test bench gallery gallery-anim clean
+.PHONY: all setup configure build demo test bench gallery gallery-anim clean \
+        configure-sanitize build-sanitize test-sanitize fuzz
 
 all: build
 
@@ -27,6 +28,32 @@ demo: build
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
+# The checking build (docs/reliability.md): clang with AddressSanitizer and
+# UndefinedBehaviorSanitizer, in its own folder, serving both the test suite
+# and the libFuzzer targets of fuzz/. The browser test is left out: Chromium
+# is not built with the sanitizers and its run checks nothing of ours that the
+# server tests do not.
+SANITIZE_BUILD ?= build-sanitize
+FUZZ_SECONDS ?= 60
+SANITIZER_ENV := ASAN_OPTIONS=detect_leaks=1:check_initialization_order=1 \
+	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	LSAN_OPTIONS=suppressions=$(CURDIR)/fuzz/sanitizers/lsan.supp:print_suppressions=0
+
+configure-sanitize: setup
+	CC=clang-14 CXX=clang++-14 cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -DLIMNER_FUZZ=ON
+
+build-sanitize: configure-sanitize
+	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
+
+test-sanitize: build-sanitize
+	cd $(SANITIZE_BUILD) && $(SANITIZER_ENV) ctest --output-on-failure -j $(JOBS) -E 'ServeEndToEnd'
+
+# Each fuzzer for FUZZ_SECONDS from the seed corpus (fuzz/make_seed_corpus.py),
+# printing its executions per second and total executions.
+fuzz: build-sanitize
+	$(SANITIZER_ENV) bash fuzz/run-fuzzers.sh $(SANITIZE_BUILD) $(FUZZ_SECONDS)
+
 bench: build
 	@for b in $(BUILD)/limner_bench_*; do echo "== $$b"; $$b || exit 1; done
 
@@ -38,4 +65,4 @@ gallery-anim: build
 	bash scripts/render-animation-gallery.sh $(BUILD)/limner out/gallery/animation
 
 clean:
-	rm -rf $(BUILD) out
+	rm -rf $(BUILD) $(SANITIZE_BUILD) out

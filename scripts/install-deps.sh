@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages limner needs to build, test and benchmark, and the
+# Installs the Debian 12 packages limner needs to build, test and benchmark (clang
+# and its sanitizer and libFuzzer runtimes for `make test-sanitize` and `make fuzz`), and the
 # npm package of the browser test (playwright-core, driving Debian's chromium; it
 # downloads no browser of its own).
 # Idempotent: only missing packages are installed, and npm runs only when
@@ -16,6 +17,7 @@ packages=(
   ffmpeg libcpp-httplib-dev
   slurm-wlm munge
   chromium
+  clang-14 libclang-rt-14-dev
 )
 # Node.js may come from elsewhere than Debian (then the commands exist, the packages don't).
 command -v node >/dev/null 2>&1 || packages+=(nodejs)

@@ -15,6 +15,8 @@
 #include "bench_timing.h"
 #include "geometry/curvature.h"
 #include "geometry/direction_field.h"
+#include "geometry/triangle_edges.h"
+#include "look/object_size.h"
 #include "look/surface_preparation.h"
 #include "look/watercolor_look.h"
 #include "render/embree_mesh_cache.h"
@@ -37,11 +39,11 @@ using namespace limner;
 using bench::median_seconds;
 using bench::seconds;
 
-// The demo style's texture keys (what its preparation builds).
-std::vector<LicTextureKey> texture_keys(const WatercolorLook& look) {
+// The demo style's texture keys on `control` (what its preparation builds).
+std::vector<LicTextureKey> texture_keys(const WatercolorLook& look, const TriangleMesh& control) {
   std::vector<LicTextureKey> keys;
   for (const WatercolorLayer& layer : look.parameters().layers)
-    if (layer.texture.enabled()) keys.push_back(layer.texture.source);
+    if (layer.texture.enabled()) keys.push_back(layer.texture.resolved(mesh_size(control)));
   return keys;
 }
 
@@ -57,16 +59,19 @@ void print_preparation_steps(const TriangleMesh& control, int level, const Water
   });
   clear_surface_cache();
   const auto surface = prepare_surface(control, level, look.parameters().orientation);
-  const std::vector<LicTextureKey> keys = texture_keys(look);
+  const std::vector<LicTextureKey> keys = texture_keys(look, control);
   const double streamlines = seconds([&] {
     for (const LicTextureKey& key : keys) surface->streamlines(key.follow);
   });
   const double textures = seconds([&] { surface->lic_textures(keys); });
+  // What Fast LIC's exact fallback on coarse triangles adds to preparation.
+  const double coarse = seconds([&] { longest_edges(surface->mesh()); });
   std::printf("    subdivision + limit curvature: %8.1f ms\n", subdivision * 1e3);
   std::printf("    adjacency:                     %8.1f ms\n", adjacency_time * 1e3);
   std::printf("    orientation + smoothing:       %8.1f ms\n", orientation * 1e3);
   std::printf("    streamlines:                   %8.1f ms\n", streamlines * 1e3);
   std::printf("    Fast LIC, %zu layer textures:   %8.1f ms\n", keys.size(), textures * 1e3);
+  std::printf("    coarse-triangle edges:         %8.1f ms   (Fast LIC's exact fallback)\n", coarse * 1e3);
 }
 
 void bench_preparation(const char* label, const std::vector<std::string>& overrides, int runs) {

@@ -27,11 +27,13 @@ float normalized(float value, const Vec2f& range, bool reversed) {
 
 }  // namespace
 
-std::vector<std::string> uv_projection_names() { return {"mesh", "planar", "cylindrical", "spherical"}; }
+std::vector<std::string> uv_projection_names() { return {"auto", "mesh", "planar", "cylindrical", "spherical", "box"}; }
 
 std::string uv_projection_name(UvProjectionKind kind) {
   switch (kind) {
+    case UvProjectionKind::Auto: return "auto";
     case UvProjectionKind::Mesh: return "mesh";
+    case UvProjectionKind::Box: return "box";
     case UvProjectionKind::Planar: return "planar";
     case UvProjectionKind::Cylindrical: return "cylindrical";
     case UvProjectionKind::Spherical: return "spherical";
@@ -66,10 +68,18 @@ ProjectionFrame projection_frame(const Vec3f& axis) {
 }
 
 UvProjection::UvProjection(const UvProjectionSpec& spec, const TriangleMesh& mesh) : spec_(spec) {
+  if (spec_.kind == UvProjectionKind::Auto) spec_.kind = mesh.has_uvs() ? UvProjectionKind::Mesh : UvProjectionKind::Box;
   if (spec_.kind == UvProjectionKind::Mesh) return;
   frame_ = projection_frame(spec_.axis);
   Vec3f lower, upper;
   mesh.bounds(lower, upper);
+  if (spec_.kind == UvProjectionKind::Box) {
+    lower_ = lower;
+    upper_ = upper;
+    const float extent = (upper - lower).maxCoeff();
+    box_extent_ = extent > 0.0f && std::isfinite(extent) ? extent : 1.0f;
+    return;
+  }
   center_ = spec_.center ? *spec_.center : Vec3f(0.5f * (lower + upper));
   constexpr float kInfinity = std::numeric_limits<float>::infinity();
   s_range_ = Vec2f(kInfinity, -kInfinity);
@@ -83,10 +93,19 @@ UvProjection::UvProjection(const UvProjectionSpec& spec, const TriangleMesh& mes
   }
 }
 
-Vec2f UvProjection::project_untransformed(const Vec3f& p_object, const Vec2f& mesh_uv) const {
+Vec2f UvProjection::project_untransformed(const Vec3f& p_object, const Vec2f& mesh_uv, const Vec3f& normal) const {
   const Vec3f d = p_object - center_;
   switch (spec_.kind) {
+    case UvProjectionKind::Auto:
     case UvProjectionKind::Mesh: return mesh_uv;
+    case UvProjectionKind::Box: {
+      const Vec3f from_lower = (p_object - lower_) / box_extent_;
+      const Vec3f from_upper = (upper_ - p_object) / box_extent_;
+      const Vec3f a = normal.cwiseAbs();
+      if (a.x() >= a.y() && a.x() >= a.z()) return Vec2f(from_lower.z(), from_upper.y());
+      if (a.y() >= a.z()) return Vec2f(from_lower.x(), from_lower.z());
+      return Vec2f(from_lower.x(), from_upper.y());
+    }
     case UvProjectionKind::Planar:
       return Vec2f(normalized(d.dot(frame_.right), s_range_, false), normalized(d.dot(frame_.up), t_range_, true));
     case UvProjectionKind::Cylindrical:
@@ -102,10 +121,12 @@ Vec2f UvProjection::project_untransformed(const Vec3f& p_object, const Vec2f& me
 
 bool UvProjection::tangents(const TriangleMesh& mesh, uint32_t triangle, Vec3f& dP_ds, Vec3f& dP_dt) const {
   const Vec3i& corners = mesh.triangles[triangle];
+  const Vec3f face_normal = (mesh.positions[corners[1]] - mesh.positions[corners[0]])
+                                .cross(mesh.positions[corners[2]] - mesh.positions[corners[0]]);
   Vec2f uv[3];
   for (int k = 0; k < 3; ++k) {
     const Vec2f mesh_uv = mesh.has_uvs() ? mesh.uvs[corners[k]] : Vec2f::Zero();
-    uv[k] = project_untransformed(mesh.positions[corners[k]], mesh_uv);
+    uv[k] = project_untransformed(mesh.positions[corners[k]], mesh_uv, face_normal);
   }
   if (periodic_s()) {
     // Unwrap s so that no edge crosses the seam the long way round.

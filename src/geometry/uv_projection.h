@@ -20,6 +20,14 @@
 //   t = (max − a·d)/(max − min): 0 at the +a end (the built-in cylinder's side UVs).
 // - spherical: s as cylindrical, t = arccos(a·d/|d|)/π: 0 at the +a pole,
 //   1 at the −a pole (the built-in sphere's UVs about +Y).
+// - box: for a mesh with no UVs of its own, any shape. Each point projects
+//   along the coordinate axis its normal is closest to (largest |N·axis|):
+//   along X (s, t) = (z, −y), along Y (x, z), along Z (x, −y), each
+//   coordinate measured from the bounds' lower corner (upper for −y) and
+//   divided by the bounds' largest extent, so a tile has one size on every
+//   side and s, t ∈ [0, 1]. The look perturbs the normal with noise, so the
+//   seams between the sides are ragged like paint rather than straight.
+// - auto (the default): the mesh's own UVs if it has them, else box.
 // - transform: uv' = R(rotate)·(scale ⊙ uv) + offset, R counter-clockwise in
 //   degrees about the origin of UV space.
 #pragma once
@@ -33,9 +41,9 @@
 
 namespace limner {
 
-enum class UvProjectionKind { Mesh, Planar, Cylindrical, Spherical };
+enum class UvProjectionKind { Auto, Mesh, Planar, Cylindrical, Spherical, Box };
 
-// The names used in scene files ("mesh", "planar", "cylindrical", "spherical").
+// The names used in scene files ("auto", "mesh", "planar", "cylindrical", "spherical", "box").
 std::vector<std::string> uv_projection_names();
 std::string uv_projection_name(UvProjectionKind kind);
 
@@ -51,7 +59,7 @@ struct UvTransform {
 
 // What a style asks for; fitted to each object with fit_uv_projection().
 struct UvProjectionSpec {
-  UvProjectionKind kind = UvProjectionKind::Mesh;
+  UvProjectionKind kind = UvProjectionKind::Auto;
   Vec3f axis = Vec3f::UnitY();          // unit; ignored for Mesh
   std::optional<Vec3f> center;          // object space; default: the bounds' centre
   UvTransform transform;
@@ -76,7 +84,7 @@ ProjectionFrame projection_frame(const Vec3f& axis);
 class UvProjection {
  public:
   UvProjection() = default;
-  // Fitted to the vertices of `mesh` (object space).
+  // Fitted to the vertices of `mesh` (object space). Auto becomes Mesh or Box here.
   UvProjection(const UvProjectionSpec& spec, const TriangleMesh& mesh);
 
   const UvProjectionSpec& spec() const { return spec_; }
@@ -86,15 +94,18 @@ class UvProjection {
     return spec_.kind == UvProjectionKind::Cylindrical || spec_.kind == UvProjectionKind::Spherical;
   }
 
-  // (s, t) before the transform: in [0, 1] over the object (s ∈ [0, 1) when periodic).
-  Vec2f project_untransformed(const Vec3f& p_object, const Vec2f& mesh_uv) const;
+  // (s, t) before the transform: in [0, 1] over the object (s ∈ [0, 1) when
+  // periodic). `normal` (object space, any length) picks the box's side.
+  Vec2f project_untransformed(const Vec3f& p_object, const Vec2f& mesh_uv,
+                              const Vec3f& normal = Vec3f::UnitY()) const;
   // (s, t) after the transform: what the painterly look tiles.
-  Vec2f project(const Vec3f& p_object, const Vec2f& mesh_uv) const {
-    return spec_.transform.apply(project_untransformed(p_object, mesh_uv));
+  Vec2f project(const Vec3f& p_object, const Vec2f& mesh_uv, const Vec3f& normal = Vec3f::UnitY()) const {
+    return spec_.transform.apply(project_untransformed(p_object, mesh_uv, normal));
   }
 
   // dP/ds and dP/dt of `triangle` (object space) for the transformed (s, t),
-  // from its three vertices (a triangle across the periodic seam is unwrapped).
+  // from its three vertices (a triangle across the periodic seam is unwrapped;
+  // box: the side its face normal picks).
   // False when its UVs are degenerate (zero area in UV space, e.g. at a pole).
   bool tangents(const TriangleMesh& mesh, uint32_t triangle, Vec3f& dP_ds, Vec3f& dP_dt) const;
 
@@ -104,6 +115,8 @@ class UvProjection {
   Vec3f center_ = Vec3f::Zero();
   Vec2f s_range_ = Vec2f(0.0f, 1.0f);  // planar: right·d over the vertices
   Vec2f t_range_ = Vec2f(0.0f, 1.0f);  // planar: up·d; cylindrical: a·d
+  Vec3f lower_ = Vec3f::Zero(), upper_ = Vec3f::Ones();  // box: the bounds
+  float box_extent_ = 1.0f;                              // box: their largest extent
 };
 
 }  // namespace limner

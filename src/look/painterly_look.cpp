@@ -4,11 +4,14 @@
 #include "look/painterly_look.h"
 
 #include "core/random.h"
+#include "look/object_size.h"
 #include "pigment/kubelka_munk.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
+#include <optional>
 
 namespace limner {
 
@@ -17,6 +20,10 @@ namespace {
 constexpr int kFixedAovFloats = 2 + 3 + 4 + 4;  // painterly_uv, painterly_N, underpainting, outline
 constexpr int kEdgeNoiseOctaves = 2;  // ragged rims and outlines; the strokes' wobble has one
 constexpr float kOpaqueThickness = 1000.0f;     // a KM layer this thick hides what is under it
+// The box projection's seams: the normal that picks a side is moved by up to
+// ±kBoxSeamJitter per component, by noise of this size (in object sizes).
+constexpr float kBoxSeamJitter = 0.3f;
+constexpr float kBoxSeamNoiseScale = 0.12f;
 
 // Independent noise seeds for the look's textures.
 uint32_t noise_seed(uint32_t seed, uint32_t purpose) { return uint32_t(hash_values({seed, purpose}) >> 32); }
@@ -91,6 +98,48 @@ Rgb illuminance(const Vec3f& N, const Vec3f& Ng, std::span<const LightSample> li
   return E.max(0.0f).min(1.0f);
 }
 
+// The distance along the surface from the point to the silhouette (where
+// V·N = 0), to first order: f / |∇f| for f = V·N of the normal interpolated
+// over the hit triangle, in object space (V taken there by the inverse of
+// the object's linear transform, which keeps V·N's sign and zero set).
+// Infinite where the normal does not vary over the triangle (a flat face,
+// a faceted mesh without normals), 0 where f ≤ 0 (the shading normal
+// already turned away) and for a point without a mesh (a look used
+// directly), which keeps the thesis' rule of the normal alone.
+float silhouette_distance(const ShadingPoint& point, bool flipped) {
+  constexpr float kFar = std::numeric_limits<float>::infinity();
+  if (!point.mesh) return 0.0f;
+  if (!point.mesh->has_normals()) return kFar;
+  const TriangleMesh& mesh = *point.mesh;
+  const Vec3i& c = mesh.triangles[point.triangle];
+  Vec3f V = point.V;
+  if (point.object_to_world) {
+    const Eigen::Matrix3f linear = point.object_to_world->topLeftCorner<3, 3>();
+    V = linear.inverse() * V;
+    if (!V.allFinite() || !(V.squaredNorm() > 0.0f)) return kFar;
+    V.normalize();
+  }
+  const float sign = flipped ? -1.0f : 1.0f;
+  const Vec3f n0 = sign * mesh.normals[c[0]], a = sign * (mesh.normals[c[1]] - mesh.normals[c[0]]),
+              b = sign * (mesh.normals[c[2]] - mesh.normals[c[0]]);
+  const float u = point.barycentric.x(), v = point.barycentric.y();
+  const Vec3f N = n0 + u * a + v * b;
+  const float length = N.norm();
+  if (!(length > 0.0f)) return kFar;
+  const float f = V.dot(N) / length;
+  if (!(f > 0.0f)) return 0.0f;
+  // ∂f/∂u, ∂f/∂v of V·N/|N|, then |∇f|² through the inverse metric of (e1, e2).
+  const float fu = (V.dot(a) - f * N.dot(a) / length) / length;
+  const float fv = (V.dot(b) - f * N.dot(b) / length) / length;
+  const Vec3f e1 = mesh.positions[c[1]] - mesh.positions[c[0]], e2 = mesh.positions[c[2]] - mesh.positions[c[0]];
+  const float E = e1.dot(e1), F = e1.dot(e2), G = e2.dot(e2);
+  const float determinant = E * G - F * F;
+  if (!(determinant > 0.0f)) return kFar;
+  const float gradient_squared = (G * fu * fu - 2.0f * F * fu * fv + E * fv * fv) / determinant;
+  if (!(gradient_squared > 0.0f) || !std::isfinite(gradient_squared)) return kFar;
+  return f / std::sqrt(gradient_squared);
+}
+
 }  // namespace
 
 PainterlyLook::PainterlyLook(PainterlyParameters parameters)
@@ -100,11 +149,15 @@ PainterlyLook::PainterlyLook(PainterlyParameters parameters)
       outline_noise_(make_noise(parameters_.outline.noise_scale, parameters_.seed, 2, kEdgeNoiseOctaves)),
       stroke_noise_s_(make_noise(parameters_.strokes.noise_scale, parameters_.seed, 3, 1)),
       stroke_noise_t_(make_noise(parameters_.strokes.noise_scale, parameters_.seed, 4, 1)),
+      box_seam_noise_(make_noise(kBoxSeamNoiseScale, parameters_.seed, 5, kEdgeNoiseOctaves)),
       depth_cue_paint_(paint_reflecting(parameters_.depth_cue.color, "depth_cue")) {
   // Objects never prepared (a look used directly) project as if fitted to the cube [−1, 1]³.
   TriangleMesh cube;
   cube.positions = {Vec3f(-1, -1, -1), Vec3f(1, 1, 1)};
-  unprepared_.projection = UvProjection(parameters_.uv, cube);
+  // Auto takes the points' own UVs there: an unprepared object's mesh is unknown.
+  UvProjectionSpec unprepared_uv = parameters_.uv;
+  if (unprepared_uv.kind == UvProjectionKind::Auto) unprepared_uv.kind = UvProjectionKind::Mesh;
+  unprepared_.projection = UvProjection(unprepared_uv, cube);
   unprepared_.size = std::sqrt(3.0f);
   aov_floats_ = kFixedAovFloats + 4 * parameters_.strokes.layers;
 }
@@ -144,14 +197,13 @@ void PainterlyLook::prepare(const PreparedObject& object) {
   if (parameters_.uv.kind == UvProjectionKind::Mesh && !object.render_mesh->has_uvs()) {
     const std::string name = object.desc && !object.desc->name.empty() ? object.desc->name : "#" + std::to_string(object.index);
     throw_input_error(parameters_.where,
-                      "object '" + name + "' has no texture coordinates, which uv.projection \"mesh\" (the default) "
-                      "needs; give the style a \"uv\": {\"projection\": \"planar\", \"cylindrical\" or \"spherical\"}");
+                      "object '" + name + "' has no texture coordinates, which uv.projection \"mesh\" needs; leave "
+                      "projection out (auto: a box projection where there are no UVs) or give \"box\", \"planar\", "
+                      "\"cylindrical\" or \"spherical\"");
   }
   PreparedSurface surface;
   surface.projection = UvProjection(parameters_.uv, *object.render_mesh);
-  Vec3f lower, upper;
-  object.render_mesh->bounds(lower, upper);
-  surface.size = std::max(0.5f * (upper - lower).norm(), 1e-6f);
+  surface.size = object_size(object);
   const std::lock_guard<std::mutex> lock(prepare_mutex_);
   surfaces_[object.index] = std::move(surface);
 }
@@ -174,9 +226,14 @@ void PainterlyLook::shade(const ShadingPoint& point, std::span<const LightSample
 
   const PreparedSurface& surface = surface_for(point.object_index);
   const UvProjection& projection = surface.projection;
-  const Vec2f uv = projection.project(point.P_object, point.uv);
   // Noise is sampled in units of the object's size, so its scales mean the same on an apple and a hill.
   const Vec3f noise_point = point.P_object / surface.size;
+  Vec3f side_normal = point.N_object;
+  if (projection.spec().kind == UvProjectionKind::Box)
+    side_normal += kBoxSeamJitter * Vec3f(2.0f * box_seam_noise_.evaluate(noise_point) - 1.0f,
+                                          2.0f * box_seam_noise_.evaluate(noise_point + Vec3f(17.3f, 0, 0)) - 1.0f,
+                                          2.0f * box_seam_noise_.evaluate(noise_point + Vec3f(0, 31.7f, 0)) - 1.0f);
+  const Vec2f uv = projection.project(point.P_object, point.uv, side_normal);
   if (aov) {
     aov[0] = uv.x();
     aov[1] = uv.y();
@@ -201,7 +258,14 @@ void PainterlyLook::shade(const ShadingPoint& point, std::span<const LightSample
   // The noise is evaluated only where it can decide (within ±noise of the threshold).
   if (p.underpainting.noise_degrees > 0.0f && std::abs(view_angle - threshold) < p.underpainting.noise_degrees)
     threshold += p.underpainting.noise_degrees * (2.0f * underpainting_noise_.evaluate(noise_point) - 1.0f);
-  if (!(view_angle < threshold)) {
+  // Only near a silhouette (estimated once, where a rim or an outline could be).
+  std::optional<bool> near_silhouette;
+  auto is_near_silhouette = [&] {
+    if (!near_silhouette)
+      near_silhouette = silhouette_distance(point, !point.front_facing) < p.silhouette_band * surface.size;
+    return *near_silhouette;
+  };
+  if (!(view_angle < threshold) && is_near_silhouette()) {
     stack.coverage = 0.0f;
     clear_aovs();
     return;
@@ -223,7 +287,8 @@ void PainterlyLook::shade(const ShadingPoint& point, std::span<const LightSample
   float outline_threshold = p.outline.threshold;
   if (p.outline.noise > 0.0f && p.outline.opacity > 0.0f && std::abs(V_dot_N - outline_threshold) < p.outline.noise)
     outline_threshold += p.outline.noise * (2.0f * outline_noise_.evaluate(noise_point) - 1.0f);
-  const float outline_alpha = V_dot_N < outline_threshold ? p.outline.opacity : 0.0f;
+  const float outline_alpha =
+      V_dot_N < outline_threshold && p.outline.opacity > 0.0f && is_near_silhouette() ? p.outline.opacity : 0.0f;
   const PaintLayer outline_layer{cued(p.outline.color), outline_alpha};
   if (!p.outline.above_strokes || p.compositing == Compositing::KubelkaMunk) stack.layers.push_back(outline_layer);
   if (aov) {

@@ -8,6 +8,12 @@
 //                  canvas shows (coverage 0, A = 0): the broken silhouette
 //                  (Figs. 22–23);
 //   outline        where V·N is below a threshold plus noise;
+// the bare rim and the outline only within `silhouette_band` of a silhouette,
+// as Pal's pictures show them (a flat face or a ground plane seen at a grazing
+// angle is painted): the distance to the silhouette along the surface is
+// estimated at the point as (V·N) / |∇(V·N)|, the gradient taken of the
+// interpolated shading normal over the hit triangle; where the normal does
+// not vary (a flat face) the distance is infinite;
 //   strokes 1..N   brush-stroke layers tiled k×k (stroke_layer.h), coloured
 //                  from base/diffuse/shadow colours by the light at the point
 //                  (the illuminance loop, Fig. 30), with colour jitter; each
@@ -39,8 +45,9 @@ class PainterlyLook final : public Look {
   // then layerK.alpha and layerK.color for each stroke layer K = 1..N.
   std::vector<AovChannel> aov_channels() const override;
   std::vector<std::string> layer_names() const override;
-  // Fits the UV projection to the object; `projection: "mesh"` on a mesh
-  // without texture coordinates is a BadInput error at the style naming the object.
+  // Fits the UV projection to the object (auto: the mesh's UVs, else box);
+  // `projection: "mesh"` on a mesh without texture coordinates is a BadInput
+  // error at the style naming the object.
   void prepare(const PreparedObject& object) override;
   void shade(const ShadingPoint& point, std::span<const LightSample> lights, ShadeResult& result) const override;
 
@@ -61,6 +68,7 @@ class PainterlyLook final : public Look {
   NoiseTexture outline_noise_;
   NoiseTexture stroke_noise_s_;
   NoiseTexture stroke_noise_t_;
+  NoiseTexture box_seam_noise_;  // ragged seams between the box projection's sides
   Paint depth_cue_paint_;
   PreparedSurface unprepared_;  // for points of objects prepare() never saw
   mutable std::mutex prepare_mutex_;

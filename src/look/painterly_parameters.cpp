@@ -5,6 +5,7 @@
 #include "scene/scene_desc.h"
 
 #include <cmath>
+#include <limits>
 
 namespace limner {
 
@@ -51,9 +52,9 @@ Vec2f read_scale(const Parameters& params, const std::string& key) {
 
 UvProjectionSpec read_uv(const Parameters& params) {
   UvProjectionSpec spec;
-  const std::string projection = params.get_choice("projection", "mesh", uv_projection_names());
-  for (UvProjectionKind kind : {UvProjectionKind::Mesh, UvProjectionKind::Planar, UvProjectionKind::Cylindrical,
-                                UvProjectionKind::Spherical})
+  const std::string projection = params.get_choice("projection", "auto", uv_projection_names());
+  for (UvProjectionKind kind : {UvProjectionKind::Auto, UvProjectionKind::Mesh, UvProjectionKind::Planar,
+                                UvProjectionKind::Cylindrical, UvProjectionKind::Spherical, UvProjectionKind::Box})
     if (uv_projection_name(kind) == projection) spec.kind = kind;
   spec.axis = read_axis(params, "axis", Vec3f::UnitY());
   if (params.has("center")) spec.center = params.get_vec3("center", Vec3f::Zero());
@@ -144,13 +145,19 @@ StrokeParameters read_strokes(const Parameters& params) {
   return p;
 }
 
-DepthCueParameters read_depth_cue(const Parameters& params, int layers) {
+DepthCueParameters read_depth_cue(const Parameters& params, int layers, const SceneDesc* scene) {
   DepthCueParameters p;
   p.enabled = true;
   p.color = params.get_color("color", p.color);
+  const bool absolute = params.get_choice("units", "relative", {"relative", "absolute"}) == "absolute";
   p.near = params.get_float("near", p.near, 0.0f);
-  p.far = params.get_float("far", p.far, 0.0f);
+  p.far = params.get_float("far", absolute ? p.far : kDefaultDepthCueFar, 0.0f);
   if (!(p.far > p.near)) params.fail("far", "far must be greater than near (" + std::to_string(p.near) + ")");
+  if (!absolute) {
+    const float size = scene_size(scene);
+    p.near *= size;
+    p.far *= size;
+  }
   p.amount = params.get_float("amount", p.amount, 0.0f, 1.0f);
   p.fewer_strokes = params.get_bool("fewer_strokes", p.fewer_strokes);
   p.far_layers = params.get_int("far_layers", std::min(p.far_layers, layers), 0, std::max(layers, 0));
@@ -167,6 +174,25 @@ BumpParameters read_bump(const Parameters& params) {
 
 }  // namespace
 
+float scene_size(const SceneDesc* scene) {
+  if (!scene) return 1.0f;
+  Vec3f lower = Vec3f::Constant(std::numeric_limits<float>::infinity()), upper = -lower;
+  for (const ObjectDesc& object : scene->objects) {
+    if (!object.mesh || object.mesh->positions.empty()) continue;
+    Vec3f mesh_lower, mesh_upper;
+    object.mesh->bounds(mesh_lower, mesh_upper);
+    for (int corner = 0; corner < 8; ++corner) {
+      const Vec3f p((corner & 1) ? mesh_upper.x() : mesh_lower.x(), (corner & 2) ? mesh_upper.y() : mesh_lower.y(),
+                    (corner & 4) ? mesh_upper.z() : mesh_lower.z());
+      const Vec3f world = transform_point(object.transform, p);
+      lower = lower.cwiseMin(world);
+      upper = upper.cwiseMax(world);
+    }
+  }
+  const float size = 0.5f * (upper - lower).norm();
+  return std::isfinite(size) && size > 0.0f ? size : 1.0f;
+}
+
 PainterlyParameters read_painterly_parameters(const Parameters& params, const SceneDesc* scene) {
   PainterlyParameters p;
   p.where = params.location();
@@ -178,6 +204,7 @@ PainterlyParameters read_painterly_parameters(const Parameters& params, const Sc
                                                                                    : PaintedSides::Double;
   p.transmission = params.get_float("transmission", p.transmission, 0.0f, 100.0f);
   p.seed = uint32_t(params.get_int("seed", 0, 0));
+  p.silhouette_band = params.get_float("silhouette_band", p.silhouette_band, 1e-6f);
 
   if (auto uv = params.optional_child("uv")) p.uv = read_uv(*uv);
   p.underpainting.color = 0.55f * p.base_color;
@@ -190,7 +217,7 @@ PainterlyParameters read_painterly_parameters(const Parameters& params, const Sc
     const Parameters empty;
     p.strokes = read_strokes(empty);
   }
-  if (auto depth_cue = params.optional_child("depth_cue")) p.depth_cue = read_depth_cue(*depth_cue, p.strokes.layers);
+  if (auto depth_cue = params.optional_child("depth_cue")) p.depth_cue = read_depth_cue(*depth_cue, p.strokes.layers, scene);
   if (auto bump = params.optional_child("bump")) p.bump = read_bump(*bump);
 
   const bool km = params.get_choice("compositing", "blend", {"blend", "km"}) == "km";

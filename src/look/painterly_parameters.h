@@ -64,11 +64,15 @@ struct StrokeParameters {
 
 // Atmospheric perspective (Pal 2004, Fig. 20) and, by option, the thesis'
 // future work "dynamic stroke depth": fewer stroke layers in the distance.
+// near and far are distances from the eye in world units, read as fractions
+// of the scene's size (half the diagonal of every object's world bounds) with
+// `units: "relative"` (the default), so a scene scaled as a whole keeps its
+// atmosphere, or as given with `units: "absolute"`.
 struct DepthCueParameters {
   bool enabled = false;           // true when the style has `depth_cue`
   Rgb color = Rgb(0.75f, 0.8f, 0.9f);
-  float near = 0.0f;              // ≥ 0: no shift closer than this
-  float far = 100.0f;             // > near: full shift (× amount) from here on
+  float near = 0.0f;              // ≥ 0: no shift closer than this (world units, resolved)
+  float far = 100.0f;             // > near: full shift (× amount) from here on (world units, resolved)
   float amount = 1.0f;            // [0, 1]
   bool fewer_strokes = false;
   int far_layers = 1;             // [0, layers]: stroke layers left at `far`
@@ -98,6 +102,9 @@ struct PainterlyParameters {
   BumpParameters bump;
   Compositing compositing = Compositing::Blend;
   StrokePaints paints;            // used with Compositing::KubelkaMunk
+  // The bare rim and the outline are painted only this close to a silhouette
+  // (in object sizes, along the surface): see PainterlyLook.
+  float silhouette_band = 0.6f;   // > 0; on a unit sphere: rims from 44° on
   SourceLocation where;           // the style, for errors found later (prepare)
 };
 
@@ -105,5 +112,12 @@ struct PainterlyParameters {
 // finishes the top level). Brushes are loaded here, relative to the scene
 // file's folder; `scene` (may be null) provides the scene's `paints`.
 PainterlyParameters read_painterly_parameters(const Parameters& params, const SceneDesc* scene);
+
+// Half the diagonal of the world-space bounds of every object of `scene`
+// (1 without objects): what relative depth-cue distances are fractions of.
+float scene_size(const SceneDesc* scene);
+
+// The depth cue's defaults in scene sizes: from the eye out to 4 scene sizes.
+inline constexpr float kDefaultDepthCueFar = 4.0f;
 
 }  // namespace limner

@@ -5,9 +5,12 @@
 // 1997. See watercolor_look.h.
 #include "look/watercolor_look.h"
 
+#include "geometry/triangle_edges.h"
+#include "look/object_size.h"
 #include "look/watercolor_lighting.h"
 
 #include <cmath>
+#include <limits>
 
 namespace limner {
 
@@ -51,22 +54,29 @@ void WatercolorLook::prepare(const PreparedObject& object) {
     if (determinant > 0.0f && std::isfinite(determinant)) state->curvature_scale = 1.0f / std::cbrt(determinant);
   }
   const size_t count = parameters_.layers.size();
+  const float size = object_size(object);
   state->textures.resize(count);
   state->exact_fields.resize(count);
+  state->keys.resize(count);
+  state->coarse_edge.assign(count, std::numeric_limits<float>::infinity());
   std::vector<LicTextureKey> fast_keys;
   std::vector<size_t> fast_layers;
   for (size_t i = 0; i < count; ++i) {
     const LayerTexture& texture = parameters_.layers[i].texture;
     if (!texture.enabled()) continue;
+    const LicTextureKey key = texture.resolved(size);
+    state->keys[i] = key;
+    // Every textured layer may take the exact path (Fast LIC on coarse triangles).
+    state->exact_fields[i] = lic_source_field(key);
+    state->surface->streamlines(key.follow);  // built now, not during the first pixels
     if (texture.method == LicMethod::Fast) {
-      fast_keys.push_back(texture.source);
+      fast_keys.push_back(key);
       fast_layers.push_back(i);
-    } else {
-      state->exact_fields[i] = lic_source_field(texture.source);
-      state->surface->streamlines(texture.source.follow);  // built now, not during the first pixels
+      state->coarse_edge[i] = kCoarseEdge * key.noise.noise_scale;
     }
   }
   const std::vector<std::shared_ptr<const LicTexture>> built = state->surface->lic_textures(fast_keys);
+  if (!fast_keys.empty()) state->longest_edge = longest_edges(state->surface->mesh());
   for (size_t k = 0; k < built.size(); ++k) state->textures[fast_layers[k]] = built[k];
 
   std::lock_guard<std::mutex> lock(prepare_mutex_);
@@ -82,11 +92,12 @@ std::shared_ptr<const PreparedSurface> WatercolorLook::surface(int object_index)
 float WatercolorLook::layer_texture(const ObjectState& state, size_t layer, const ShadingPoint& point) const {
   const LayerTexture& texture = parameters_.layers[layer].texture;
   float t;
-  if (texture.method == LicMethod::Fast) {
+  if (texture.method == LicMethod::Fast && !(state.longest_edge[point.triangle] > state.coarse_edge[layer])) {
     t = state.textures[layer]->evaluate(int(point.triangle), point.barycentric);
   } else {
-    t = lic_at_point(state.surface->streamlines(texture.source.follow), int(point.triangle), point.barycentric,
-                     state.exact_fields[layer], texture.source.lic);
+    const LicTextureKey& key = state.keys[layer];
+    t = lic_at_point(state.surface->streamlines(key.follow), int(point.triangle), point.barycentric,
+                     state.exact_fields[layer], key.lic);
   }
   t = clamp01(t);
   return texture.after.is_identity() ? t : texture.after.apply(t);

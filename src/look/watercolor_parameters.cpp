@@ -23,10 +23,10 @@ GainBias read_gain_bias(const Parameters& owner, const std::string& key, const G
 // the direction; a brush layer sharpens the noise before LIC (Fig. 4/6).
 LayerTexture default_texture(LayerKind kind, int layer_index) {
   LayerTexture texture;
-  texture.source.noise.noise_scale = 0.08f;
+  texture.source.noise.noise_scale = kDefaultNoiseScale;
   texture.source.noise.octaves = 2;
   texture.source.noise.seed = uint32_t(layer_index);
-  texture.source.lic.length = 0.25f;
+  texture.source.lic.length = kDefaultLicLength;
   texture.source.lic.kernel = LicKernel::Hann;
   texture.after = GainBias{0.75f, 0.5f};  // LIC averages contrast away; give some back
   texture.strength = 0.5f;
@@ -42,6 +42,12 @@ LayerTexture read_texture(const Parameters& layer, LayerKind kind, int layer_ind
   LayerTexture texture = default_texture(kind, layer_index);
   const std::optional<Parameters> p = layer.optional_child("texture");
   if (!p) return texture;
+  const std::string units = p->get_choice("units", "relative", {"relative", "absolute"});
+  texture.units = units == "absolute" ? LengthUnits::Absolute : LengthUnits::Relative;
+  if (texture.units == LengthUnits::Absolute) {
+    texture.source.noise.noise_scale = kAbsoluteNoiseScale;
+    texture.source.lic.length = kAbsoluteLicLength;
+  }
   NoiseTextureParams& noise = texture.source.noise;
   noise.noise_scale = p->get_float("noise_scale", noise.noise_scale, 1e-6f);
   noise.octaves = p->get_int("octaves", noise.octaves, 1, NoiseTexture::kMaxOctaves);
@@ -155,6 +161,15 @@ std::vector<WatercolorLayer> default_layers(const PaintLibrary& paints, const So
 }
 
 }  // namespace
+
+LicTextureKey LayerTexture::resolved(float object_size) const {
+  LicTextureKey key = source;
+  if (units == LengthUnits::Absolute) return key;
+  key.noise.noise_scale *= object_size;
+  key.lic.length *= object_size;
+  key.lic.step *= object_size;  // 0 (automatic) stays automatic
+  return key;
+}
 
 Json default_watercolor_layers_json() {
   // What default_layers() builds, as a reader of explicit layers needs it

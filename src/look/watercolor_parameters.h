@@ -13,7 +13,7 @@
 //            "texture": {noise_scale, octaves, seed, gain_before: {gain, bias},
 //                        gain_after: {gain, bias}, follow: "max" | "min",
 //                        length, step, kernel: "hann" | "box", strength,
-//                        method: "fast" | "exact"},
+//                        method: "fast" | "exact", units: "relative" | "absolute"},
 //            diffuse: k_diffuse, k_specular, shininess, minimal_mixing
 //            unlit:   k_ambient
 //            brush:   lighting: "unlit" | "diffuse", then that lighting's keys
@@ -38,17 +38,40 @@ namespace limner {
 enum class LayerKind { Diffuse, Unlit, Brush };
 // Which of the paper's two thickness formulas a layer uses (a brush layer may use either).
 enum class LayerLighting { Diffuse, Unlit };
-// Exact: LIC per shading point (the paper's way); Fast: Fast LIC at the vertices, interpolated.
+// Exact: LIC per shading point (the paper's way); Fast: Fast LIC at the
+// vertices, interpolated, except on triangles too big for the noise (an edge
+// longer than kCoarseEdge × noise_scale), which take the exact path, so the
+// mesh never shows through: a 12-triangle cube, a CAD part's long thin
+// triangles and a fine scan give the same wash.
 enum class LicMethod { Fast, Exact };
+inline constexpr float kCoarseEdge = 0.5f;
+// How a texture's lengths (noise_scale, length, step) are given: as fractions
+// of the object's size (look/object_size.h: half its bounding-box diagonal in
+// object space), so one style reads the same on a 0.15-unit bunny and a
+// 1000-unit engine; or in object-space units, as scenes before issue 11 did.
+enum class LengthUnits { Relative, Absolute };
 
 struct LayerTexture {
-  LicTextureKey source;          // direction followed, noise, gain/bias before LIC, LIC parameters
+  LicTextureKey source;          // direction followed, noise, gain/bias before LIC, LIC parameters, in `units`
   GainBias after;                // applied to the LIC value
   float strength = 0.5f;         // 0 = untextured; thickness × (1 − strength + 2·strength·t)
   LicMethod method = LicMethod::Fast;
+  LengthUnits units = LengthUnits::Relative;
 
   bool enabled() const { return strength > 0.0f; }
+  // `source` with its lengths in object-space units, for an object of size `object_size`.
+  LicTextureKey resolved(float object_size) const;
 };
+
+// The default texture lengths, in object sizes: on the built-in teapot
+// (size 1.37) they are the 0.08 and 0.25 units the demo used before they
+// became relative, on the unit sphere (size 1.73) about the 0.1 and 0.3 of
+// the paper-figure examples.
+inline constexpr float kDefaultNoiseScale = 0.06f;
+inline constexpr float kDefaultLicLength = 0.18f;
+// With "units": "absolute" the defaults are the object-space values they had before.
+inline constexpr float kAbsoluteNoiseScale = 0.08f;
+inline constexpr float kAbsoluteLicLength = 0.25f;
 
 struct EdgeSoftening {
   float amount = 0.0f;  // 0 = none; 1 = no paint at all where V·N = 0

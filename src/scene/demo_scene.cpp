@@ -5,6 +5,7 @@ namespace limner {
 // The built-in demo: the Newell teapot as a watercolor (Lum & Ma 2001,
 // Fig. 11): a warm diffuse wash, left as bare paper in the highlight, under a
 // cool unlit wash whose thickness has a gain for a hand-painted transition.
+// The texture sizes are the defaults, fractions of the teapot's size.
 const char* demo_scene_json() {
   return R"json({
   "render": {"width": 640, "height": 480, "spp": 16, "paper": "#f7f1e3"},
@@ -19,9 +20,9 @@ const char* demo_scene_json() {
   "styles": {
     "watercolor": {"look": "watercolor", "layers": [
       {"kind": "diffuse", "paint": "brilliant_orange", "k_diffuse": 0.45, "k_specular": 1.0, "shininess": 8,
-       "texture": {"follow": "max", "noise_scale": 0.08, "length": 0.25, "strength": 0.5}},
+       "texture": {"follow": "max", "strength": 0.5}},
       {"kind": "unlit", "paint": "french_ultramarine", "k_ambient": 1.2, "thickness_gain": {"gain": 0.65, "bias": 0.35},
-       "texture": {"follow": "min", "noise_scale": 0.08, "length": 0.25, "strength": 0.5}}
+       "texture": {"follow": "min", "strength": 0.5}}
     ]}
   }
 }

@@ -164,7 +164,7 @@ std::vector<Row> watercolor_rows() {
       D(layer + "edge_softening.power", "Larger keeps the thinning closer to the silhouette.").slider(0.1, 10, 0.1),
       D(layer + "texture", "The layer's texture: noise smeared by LIC along a principal curvature direction.")
           .geometry(),
-      D(texture + "noise_scale", "Noise feature size, in object units.").slider(0.005, 0.5, 0.005).geometry(),
+      D(texture + "noise_scale", "Noise feature size, in object sizes (or object units with units absolute).").slider(0.005, 0.5, 0.005).geometry(),
       D(texture + "octaves", "Noise octaves, each half the size and amplitude of the previous.")
           .slider(1, 8, 1)
           .geometry(),
@@ -179,8 +179,10 @@ std::vector<Row> watercolor_rows() {
           .geometry(),
       D(texture + "follow", "The principal direction the streaks follow: max (k1, around a cylinder) or min (k2, along it).")
           .geometry(),
-      D(texture + "length", "LIC kernel length: arc length in object units, half each way.").slider(0.01, 2, 0.01).geometry(),
-      D(texture + "step", "Arc length between LIC samples; 0 is automatic.").slider(0, 0.05, 0.001).geometry(),
+      D(texture + "units", "relative: noise_scale, length and step are fractions of the object's size (half its bounding-box diagonal); absolute: object units.")
+          .geometry(),
+      D(texture + "length", "LIC kernel length: arc length in object sizes (or units), half each way.").slider(0.01, 2, 0.01).geometry(),
+      D(texture + "step", "Arc length between LIC samples, in the texture's units; 0 is automatic.").slider(0, 0.05, 0.001).geometry(),
       D(texture + "kernel", "The LIC kernel: hann or box.").geometry(),
       D(texture + "gain_after", "Gain and bias on the LIC value, which gives back contrast LIC averaged away."),
       D(texture + "gain_after.gain", "Gain on the LIC value: above ½ more contrast.").slider(0, 1, 0.01),
@@ -203,12 +205,14 @@ std::vector<Row> painterly_rows() {
       D("painterly:sides", "double: paint back faces with the flipped normal; single: not at all."),
       D("painterly:transmission", "Scale of the light from behind a thin surface.").slider(0, 4, 0.01),
       D("painterly:seed", "Another set of strokes and noise.").slider(0, 100, 1),
+      D("painterly:silhouette_band", "The bare rim and the outline only this close to a silhouette, in object sizes.")
+          .slider(0.01, 2, 0.01),
       D("painterly:compositing", "How stroke layers are painted: blend, or km (Kubelka–Munk pigments)."),
       D("painterly:base_paint", "km only: the strokes' mid-tone pigment.").type("paint", "\"burnt_umber\""),
       D("painterly:diffuse_paint", "km only: the strokes' pigment in full light.").type("paint", "\"hansa_yellow\""),
       D("painterly:shadow_paint", "km only: the strokes' pigment in no light.").type("paint", "\"french_ultramarine\""),
       D("painterly:uv", "How texture coordinates are made for the strokes.").geometry(),
-      D("painterly:uv.projection", "mesh (the mesh's own UVs), planar, cylindrical or spherical.").geometry(),
+      D("painterly:uv.projection", "auto (the mesh's UVs, else box), mesh, planar, cylindrical, spherical or box.").geometry(),
       D("painterly:uv.axis", "The projection's axis in object space: x, y, z or [x, y, z].")
           .type("choice", "\"y\"")
           .choices({"x", "y", "z"})
@@ -259,9 +263,11 @@ std::vector<Row> painterly_rows() {
           .slider(0, 1, 0.01),
       D("painterly:depth_cue", "Atmospheric perspective: colours shift toward the atmosphere with distance."),
       D("painterly:depth_cue.color", "The atmosphere's colour."),
-      D("painterly:depth_cue.near", "Distance from the eye where the shift starts.").slider(0, 50, 0.1),
+      D("painterly:depth_cue.units", "relative: near and far are fractions of the scene's size; absolute: world units."),
+      D("painterly:depth_cue.near", "Distance from the eye where the shift starts, in scene sizes (or units).")
+          .slider(0, 10, 0.05),
       D("painterly:depth_cue.far", "Distance from the eye where the shift is full; greater than near.")
-          .slider(0, 200, 0.5),
+          .slider(0, 20, 0.05),
       D("painterly:depth_cue.amount", "The full shift.").slider(0, 1, 0.01),
       D("painterly:depth_cue.fewer_strokes", "Fade the finest stroke layers with distance."),
       D("painterly:depth_cue.far_layers", "Stroke layers left at far.").slider(0, 8, 1),

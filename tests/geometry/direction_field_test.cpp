@@ -199,6 +199,40 @@ TEST(DirectionField, FlatRegionsAreFilledFromTheCurvedOnes) {
   EXPECT_GT(reliable, 100);
 }
 
+TEST(DirectionField, FlatFaceNextToACurvedOneGetsOneCoherentDirection) {
+  // Flat for x < 0, a parabolic cylinder z = 0.3·x² beyond (curved across x,
+  // straight along y), with round-off-sized noise (1e-6) on every height: the
+  // flat half's curvature is noise, never trusted; its directions come from
+  // the curved half's reliable ones and are one oriented direction throughout,
+  // so a flat face gets one coherent streak direction.
+  const Prepared p = prepare_raw(test::height_field(1.0, 32, [](double x, double y) {
+    const double noise = 1e-6 * std::sin(91.7 * x + 13.1 * y) * std::cos(57.3 * y - 7.9 * x);
+    return (x > 0.0 ? 0.3 * x * x : 0.0) + noise;
+  }));
+  const OrientedField field = orient(p, scrambled(p.curvature.d1, 3));
+  expect_unit_tangent(p, field);
+  Vec3f mean = Vec3f::Zero(), curved_mean = Vec3f::Zero();
+  std::vector<int> flat;
+  for (size_t v = 0; v < p.mesh.vertex_count(); ++v) {
+    const Vec3f q = p.mesh.positions[v];
+    if (std::abs(q.y()) > 0.9f || q.x() < -0.9f || q.x() > 0.9f) continue;  // away from the border
+    if (q.x() < -0.15f) {
+      flat.push_back(int(v));
+      mean += field.direction[v];
+    } else if (q.x() > 0.3f) {
+      curved_mean += field.direction[v];
+    }
+  }
+  ASSERT_GT(flat.size(), 200u);
+  ASSERT_GT(mean.norm(), 0.0f);
+  ASSERT_GT(curved_mean.norm(), 0.0f);
+  mean.normalize();
+  // The flat half follows the curved half's principal direction (a line: either sign)...
+  EXPECT_GT(std::abs(mean.dot(curved_mean.normalized())), 0.98f);
+  // ...one oriented direction at every vertex.
+  for (int v : flat) EXPECT_GT(field.direction[v].dot(mean), 0.98f) << "vertex " << v;
+}
+
 TEST(DirectionField, CylinderAxisFieldIsOneWay) {
   const Prepared p = prepare_raw(test::cylinder(0.5, 4.0, 48, 24, {0.2f, true, 2}));
   const OrientedField field = orient(p, scrambled(p.curvature.d2, 4));

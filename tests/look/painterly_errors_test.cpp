@@ -70,7 +70,7 @@ TEST(PainterlyErrors, UnknownKeysSuggestTheClosest) {
 TEST(PainterlyErrors, BadProjectionAndAxis) {
   const Error projection =
       render_scene_error(scene_with_style(R"({"look": "painterly", "uv": {"projection": "cubic"}})"));
-  expect_message(projection, "projection must be one of 'mesh', 'planar', 'cylindrical', 'spherical'");
+  expect_message(projection, "projection must be one of 'auto', 'mesh', 'planar', 'cylindrical', 'spherical', 'box'");
   expect_message(projection, "styles.paint.uv.projection");
   const Error typo = render_scene_error(scene_with_style(R"({"look": "painterly", "uv": {"projection": "sphercal"}})"));
   expect_message(typo, "did you mean 'spherical'");
@@ -102,18 +102,20 @@ TEST(PainterlyErrors, OutOfRangeValues) {
   expect_message(unknown_paint, "no_such_paint");
 }
 
-TEST(PainterlyErrors, MeshProjectionOnAMeshWithoutUVsNamesTheObject) {
+TEST(PainterlyErrors, ExplicitMeshProjectionOnAMeshWithoutUVsNamesTheObject) {
   const fs::path folder = temporary_folder("nouv");
   // A tetrahedron with positions and faces only: no texture coordinates.
   std::ofstream(folder / "tetra.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
   const std::string mesh = (folder / "tetra.obj").string();
-  const Error error = render_scene_error(scene_with_style(R"({"look": "painterly"})", mesh));
+  const Error error = render_scene_error(scene_with_style(R"({"look": "painterly", "uv": {"projection": "mesh"}})", mesh));
   expect_message(error, "object 'vase' has no texture coordinates");
   expect_message(error, "uv.projection \"mesh\"");
   EXPECT_EQ(error.where().line, 3);  // the style
-  // A projection does not need them.
+  // A projection does not need them, and without one (auto) the box projection is used.
   const SceneDesc scene = scene_from_json(scene_with_style(R"({"look": "painterly", "uv": {"projection": "planar"}})", mesh));
   EXPECT_NO_THROW(RenderScene{scene});
+  const SceneDesc automatic = scene_from_json(scene_with_style(R"({"look": "painterly"})", mesh));
+  EXPECT_NO_THROW(RenderScene{automatic});
   fs::remove_all(folder);
 }
 

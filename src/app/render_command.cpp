@@ -319,6 +319,8 @@ std::function<int()> add_render_command(CLI::App& app) {
       "  limner render scene.json --size 1920x1080 --spp 16 -o shot.png\n"
       "  limner render scene.json -o shot.exr --aov N,Z,objectid\n"
       "  limner render scene.json --set objects.0.transform.rotate=[0,45,0] --set render.paper=#fffaf0\n"
+      "  limner render scene.json --set render.effects=false      # watercolor without paper grain and media\n"
+      "  limner render scene.json --set render.background_alpha=0 # transparent, for compositing\n"
       "  limner render shot.json --frames 1-48 -o frames/shot.####.png --skip-existing\n"
       "  limner render shot.json --frames 1001-1100 --chunk 10 --index 3 -o frames/shot.####.exr\n"
       "  limner render shot.json -o film.mp4\n"

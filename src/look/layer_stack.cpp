@@ -12,13 +12,16 @@ static Rgb composite_blend(const LayerStack& stack, const Rgb& paper) {
 }
 
 static Rgb composite_kubelka_munk(const LayerStack& stack, const Rgb& paper) {
-  // Curtis et al. 1997 §5: each new layer goes on top of what is already on the paper.
-  KmLayer painted{Rgb::Zero(), Rgb::Ones()};
+  // Curtis et al. 1997 §5, from the paper upward (DESIGN.md §3): each layer,
+  // bottom first, goes over what is already on the paper, R ← R_i + T_i²·R/(1 − R_i·R).
+  // (Stacking the layers first and the stack over the paper would use the
+  // stack's reflectance from below, which differs from its reflectance from above.)
+  Rgb reflectance = paper;
   for (const PaintLayer& layer : stack.layers) {
     if (layer.thickness <= 0.0f) continue;
-    painted = km_stack(km_layer(layer.K, layer.S, layer.thickness), painted);
+    reflectance = km_over_paper(km_layer(layer.K, layer.S, layer.thickness), reflectance);
   }
-  return km_over_paper(painted, paper);
+  return reflectance;
 }
 
 Rgb composite(const LayerStack& stack, const Rgb& paper) {

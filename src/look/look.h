@@ -4,6 +4,7 @@
 #pragma once
 
 #include "core/parameters.h"
+#include "look/layer_effects.h"
 #include "look/layer_stack.h"
 #include "look/shading_point.h"
 #include "scene/scene_desc.h"
@@ -51,6 +52,11 @@ class Look {
   // What each layer of the stacks shade() makes is, bottom first (for the
   // preview's layer breakdown: RenderOptions::solo_layer indexes this list).
   virtual std::vector<std::string> layer_names() const = 0;
+
+  // The layers whose pigment thickness the image-space media passes work on
+  // (media/), in the order of the look's layerN.thickness AOVs; empty for a
+  // look that has none or whose effects are off.
+  virtual std::vector<MediaLayer> media_layers() const { return {}; }
 
   // View-independent work for one object (curvature, textures…); called once
   // per object before any shade() and may run concurrently for different objects.

@@ -6,7 +6,9 @@
 #include "look/watercolor_look.h"
 
 #include "look/watercolor_lighting.h"
+#include "texture/perlin_noise.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace limner {
@@ -15,6 +17,14 @@ namespace {
 
 // AOV layout: k1, k2, dir1 (3), dir2 (3), then thickness and texture per layer.
 constexpr int kCurvatureChannels = 8;
+
+// Pigment turbulence (issue 13): low-frequency density variation in object
+// space, so it sticks to the surface; two octaves of Perlin noise, each
+// layer shifted to its own noise by its texture's seed, in about [−1, 1].
+float turbulence_noise(const Vec3f& P_object, float scale, uint32_t seed) {
+  const Vec3f p = P_object / scale + Vec3f(17.31f, 5.13f, 11.71f) * float(seed % 64u + 1u);
+  return 0.8f * (perlin_noise(p) + 0.5f * perlin_noise(2.03f * p + Vec3f(3.7f, 1.9f, 8.3f))) / 0.75f;
+}
 
 }  // namespace
 
@@ -43,6 +53,17 @@ std::vector<std::string> WatercolorLook::layer_names() const {
   return names;
 }
 
+std::vector<MediaLayer> WatercolorLook::media_layers() const {
+  std::vector<MediaLayer> layers;
+  bool any = false;
+  for (const WatercolorLayer& layer : parameters_.layers) {
+    layers.push_back({layer.paint.K, layer.paint.S, layer.paint.granulation, layer.effects, layer.texture.source.noise.seed});
+    any = any || layer.effects.needs_passes();
+  }
+  if (!any) layers.clear();
+  return layers;
+}
+
 void WatercolorLook::prepare(const PreparedObject& object) {
   auto state = std::make_shared<ObjectState>();
   state->surface = prepare_object_surface(object, parameters_.orientation);
@@ -65,6 +86,19 @@ void WatercolorLook::prepare(const PreparedObject& object) {
       state->exact_fields[i] = lic_source_field(texture.source);
       state->surface->streamlines(texture.source.follow);  // built now, not during the first pixels
     }
+  }
+  // Turbulence is low-frequency noise: evaluated once per vertex, interpolated per point.
+  state->turbulence.resize(count);
+  const std::vector<Vec3f>& vertices = state->surface->mesh().positions;
+  for (size_t i = 0; i < count; ++i) {
+    const WatercolorLayer& layer = parameters_.layers[i];
+    if (layer.effects.turbulence <= 0.0f) continue;
+    std::vector<float>& values = state->turbulence[i];
+    values.resize(vertices.size());
+    for (size_t v = 0; v < vertices.size(); ++v)
+      values[v] = std::max(0.0f, 1.0f + layer.effects.turbulence *
+                                            turbulence_noise(vertices[v], layer.effects.turbulence_scale,
+                                                             layer.texture.source.noise.seed));
   }
   const std::vector<std::shared_ptr<const LicTexture>> built = state->surface->lic_textures(fast_keys);
   for (size_t k = 0; k < built.size(); ++k) state->textures[fast_layers[k]] = built[k];
@@ -141,8 +175,12 @@ void WatercolorLook::shade(const ShadingPoint& point, std::span<const LightSampl
       highlight_shininess = layer.shininess;
     }
     const float texture = layer.texture.enabled() ? layer_texture(state, i, point) : 0.5f;
-    const float thickness = layer_thickness(layer, lightness, layer.k_specular > 0.0f ? highlight : 0.0f, V_dot_N,
-                                            texture);
+    float thickness = layer_thickness(layer, lightness, layer.k_specular > 0.0f ? highlight : 0.0f, V_dot_N,
+                                      texture);
+    if (!state.turbulence[i].empty()) {
+      const std::vector<float>& factor = state.turbulence[i];
+      thickness *= w * factor[corners[0]] + u * factor[corners[1]] + v * factor[corners[2]];
+    }
     PaintLayer paint;
     paint.K = layer.paint.K;
     paint.S = layer.paint.S;
@@ -156,7 +194,8 @@ void WatercolorLook::shade(const ShadingPoint& point, std::span<const LightSampl
 std::unique_ptr<Look> create_watercolor_look(const Parameters& params, const LookContext& context) {
   PaintLibrary paints;
   if (context.scene && context.scene->paints) paints.add_scene_paints(*context.scene->paints);
-  return std::make_unique<WatercolorLook>(read_watercolor_parameters(params, paints));
+  const bool effects = !context.scene || context.scene->render.effects;
+  return std::make_unique<WatercolorLook>(read_watercolor_parameters(params, paints, effects));
 }
 
 }  // namespace limner

@@ -10,7 +10,8 @@
 // transform's mean scale), dir1, dir2 (the oriented principal directions
 // followed by "max" and "min", world space, unit), and per layer N (0 = the
 // first listed) layerN.thickness (its KM thickness x) and layerN.texture
-// (its texture t after gain_after; ½ for an untextured layer).
+// (its texture t after gain_after; ½ for an untextured layer). The media
+// effects (look/layer_effects.h): turbulence here, the rest in media/.
 #pragma once
 
 #include "look/look.h"
@@ -30,6 +31,7 @@ class WatercolorLook final : public Look {
   std::string name() const override { return "watercolor"; }
   std::vector<AovChannel> aov_channels() const override;
   std::vector<std::string> layer_names() const override;
+  std::vector<MediaLayer> media_layers() const override;
   void prepare(const PreparedObject& object) override;
   void shade(const ShadingPoint& point, std::span<const LightSample> lights, ShadeResult& result) const override;
 
@@ -44,6 +46,7 @@ class WatercolorLook final : public Look {
     std::vector<std::shared_ptr<const LicTexture>> textures;  // per layer; null unless textured with Fast LIC
     std::vector<ScalarField3D> exact_fields;                  // per layer; empty unless textured exactly
     float curvature_scale = 1.0f;                             // 1 / the transform's mean scale
+    std::vector<std::vector<float>> turbulence;               // per layer, per vertex; empty without turbulence
   };
 
   float layer_texture(const ObjectState& state, size_t layer, const ShadingPoint& point) const;

@@ -85,7 +85,7 @@ const char* kind_name(LayerKind kind) {
 const std::vector<std::string> kDiffuseKeys = {"k_diffuse", "k_specular", "shininess", "minimal_mixing"};
 const std::vector<std::string> kUnlitKeys = {"k_ambient"};
 
-WatercolorLayer read_layer(const Parameters& p, int index, const PaintLibrary& paints) {
+WatercolorLayer read_layer(const Parameters& p, int index, const PaintLibrary& paints, const LayerEffects& effects) {
   WatercolorLayer layer;
   const std::string kind = p.get_choice("kind", "", {"diffuse", "unlit", "brush"});
   if (kind.empty()) p.fail("kind", "a watercolor layer needs a kind: \"diffuse\", \"unlit\" or \"brush\"");
@@ -132,13 +132,16 @@ WatercolorLayer read_layer(const Parameters& p, int index, const PaintLibrary& p
     p.fail("lighting", "lighting applies only to brush layers (" + article_kind + " layer always uses its own)");
   layer.thickness_gain = read_gain_bias(p, "thickness_gain", layer.thickness_gain);
   layer.edge_softening = read_edge_softening(p);
+  const std::optional<Parameters> own_effects = p.optional_child("effects");
+  layer.effects = own_effects ? read_layer_effects(*own_effects, effects) : effects;
   p.finish();
   return layer;
 }
 
 // Without `layers`: the demo's pair (Fig. 11), a warm diffuse wash left bare
 // in the highlight under a cool unlit wash with an abrupt, hand-painted edge.
-std::vector<WatercolorLayer> default_layers(const PaintLibrary& paints, const SourceLocation& where) {
+std::vector<WatercolorLayer> default_layers(const PaintLibrary& paints, const SourceLocation& where,
+                                            const LayerEffects& effects) {
   WatercolorLayer diffuse;
   diffuse.kind = LayerKind::Diffuse;
   diffuse.lighting = LayerLighting::Diffuse;
@@ -151,6 +154,7 @@ std::vector<WatercolorLayer> default_layers(const PaintLibrary& paints, const So
   unlit.texture = default_texture(LayerKind::Unlit, 1);
   unlit.texture.source.follow = PrincipalDirection::Min;
   unlit.thickness_gain = kDefaultUnlitThicknessGain;
+  diffuse.effects = unlit.effects = effects;
   return {diffuse, unlit};
 }
 
@@ -168,15 +172,25 @@ Json default_watercolor_layers_json() {
   });
 }
 
-WatercolorParameters read_watercolor_parameters(const Parameters& params, const PaintLibrary& paints) {
+WatercolorParameters read_watercolor_parameters(const Parameters& params, const PaintLibrary& paints, bool effects) {
   WatercolorParameters result;
+  // A style's defaults are moderate, so a default render reads as watercolor
+  // without looking like a demonstration of granulation: half of the full
+  // settling (LayerEffects' own 1), a γ of ½ for French ultramarine.
+  LayerEffects style_effects;
+  style_effects.granulation = 0.5f;
+  if (const std::optional<Parameters> p = params.optional_child("effects"))
+    style_effects = read_layer_effects(*p, style_effects);
   params.accept("layers");  // known even when absent, for "did you mean"
   if (params.has("layers")) {
     const std::vector<Parameters> layers = params.child_array("layers");
-    for (size_t i = 0; i < layers.size(); ++i) result.layers.push_back(read_layer(layers[i], int(i), paints));
+    for (size_t i = 0; i < layers.size(); ++i)
+      result.layers.push_back(read_layer(layers[i], int(i), paints, style_effects));
   } else {
-    result.layers = default_layers(paints, params.location());
+    result.layers = default_layers(paints, params.location(), style_effects);
   }
+  if (!effects)
+    for (WatercolorLayer& layer : result.layers) layer.effects = no_layer_effects();
   if (const std::optional<Parameters> p = params.optional_child("orientation")) {
     OrientationOptions& o = result.orientation;
     o.seeds = p->get_int("seeds", o.seeds, 1, 1024);

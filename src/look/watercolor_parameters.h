@@ -17,7 +17,9 @@
 //            diffuse: k_diffuse, k_specular, shininess, minimal_mixing
 //            unlit:   k_ambient
 //            brush:   lighting: "unlit" | "diffuse", then that lighting's keys
-//            any:     thickness_gain: {gain, bias}, edge_softening: {amount, power}}
+//            any:     thickness_gain: {gain, bias}, edge_softening: {amount, power},
+//                     effects: {…} (look/layer_effects.h, over the style's)}
+//   "effects": {…}                     the media effects of every layer (look/layer_effects.h)
 //
 // A key that belongs to another kind of layer is an error saying so; any
 // other unknown key is an error with a "did you mean".
@@ -25,6 +27,7 @@
 
 #include "core/parameters.h"
 #include "geometry/direction_field.h"
+#include "look/layer_effects.h"
 #include "look/surface_preparation.h"
 #include "pigment/paint.h"
 #include "pigment/paint_library.h"
@@ -71,6 +74,7 @@ struct WatercolorLayer {
   float k_ambient = 1.2f;
   GainBias thickness_gain;  // on the lighting term in [0, 1], before the k factor
   EdgeSoftening edge_softening;
+  LayerEffects effects;     // all off when the scene's render.effects is false
 };
 
 struct WatercolorParameters {
@@ -93,6 +97,9 @@ Json default_watercolor_layers_json();
 // Reads a watercolor style (everything but `look`, which the scene read).
 // Paints are resolved through `paints` (built-ins plus the scene's). Does
 // not call params.finish() on the style itself; it finishes every nested object.
-WatercolorParameters read_watercolor_parameters(const Parameters& params, const PaintLibrary& paints);
+// With `effects` false (render.effects) every layer's effects are off; their
+// keys are still read and checked.
+WatercolorParameters read_watercolor_parameters(const Parameters& params, const PaintLibrary& paints,
+                                                bool effects = true);
 
 }  // namespace limner

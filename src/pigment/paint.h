@@ -14,6 +14,10 @@ struct Paint {
   std::string name;
   Rgb K = Rgb::Zero();  // absorption, ≥ 0
   Rgb S = Rgb::Zero();  // scattering, ≥ 0
+  // How much the pigment settles into the paper's valleys, 0 (staining, smooth)
+  // to 1 (strongly granulating): Curtis et al. 1997 give each pigment a
+  // granularity γ; the watercolor's granulation effect scales by it.
+  float granulation = 0.0f;
 };
 
 // Curtis' inversion (§5): the K, S whose layer of unit thickness has colour

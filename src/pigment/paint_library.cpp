@@ -29,6 +29,7 @@ Paint paint_from_object(const Parameters& object, const std::string& name) {
   // Unknown keys first, so that a typo ("k", "over_whte") gets its suggestion
   // rather than a complaint that a form is incomplete.
   for (const char* key : {"K", "S", "over_white", "over_black"}) object.accept(key);
+  const float granulation = object.get_float("granulation", 0.0f, 0.0f, 1.0f);
   object.finish();
 
   const bool coefficients = object.has("K") || object.has("S");
@@ -45,7 +46,7 @@ Paint paint_from_object(const Parameters& object, const std::string& name) {
     if (!object.has("K") || !object.has("S")) {
       throw_input_error(object.location(), label + " gives " + (object.has("K") ? "K but not S" : "S but not K"));
     }
-    return Paint{name, read_coefficients(object, "K"), read_coefficients(object, "S")};
+    return Paint{name, read_coefficients(object, "K"), read_coefficients(object, "S"), granulation};
   }
   if (!object.has("over_white") || !object.has("over_black")) {
     throw_input_error(object.location(), label + " gives " +
@@ -54,7 +55,9 @@ Paint paint_from_object(const Parameters& object, const std::string& name) {
   }
   const Rgb over_white = object.get_color("over_white", Rgb::Zero());
   const Rgb over_black = object.get_color("over_black", Rgb::Zero());
-  return paint_from_appearance(name, over_white, over_black, object.location());
+  Paint paint = paint_from_appearance(name, over_white, over_black, object.location());
+  paint.granulation = granulation;
+  return paint;
 }
 
 const char* const kPaintForms =

@@ -9,6 +9,8 @@
 //                                                  and over black paper ("#rrggbb" sRGB or linear
 //                                                  [r, g, b]), with 0 < over_black < over_white < 1
 //                                                  per linear channel (Curtis et al. 1997 §5)
+// Either object form may add "granulation": 0…1 (default 0), how much the
+// pigment settles in the paper's grain (pigment/paint.h).
 // Mixing the two object forms, leaving out half of one, or any other key is an error.
 //
 // Scene paints (the top-level `paints` object, a map from name to paint value)

@@ -56,7 +56,8 @@ ImageBuffer render_swatch_chart(const std::vector<Paint>& paints, int swatch_pix
     const KmLayer top = km_layer(paints[i].K, paints[i].S, 1.0f);
     for (int j = 0; j < n; ++j) {
       const KmLayer bottom = km_layer(paints[j].K, paints[j].S, 1.0f);
-      fill(image, g + j * p, glaze_y + i * p, s, s, km_over_paper(km_stack(top, bottom), white));
+      // From the paper upward: the bottom paint on the paper, the top one over that.
+      fill(image, g + j * p, glaze_y + i * p, s, s, km_over_paper(top, km_over_paper(bottom, white)));
     }
   }
   return image;

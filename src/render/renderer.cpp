@@ -1,6 +1,7 @@
 #include "render/renderer.h"
 
 #include "core/json_document.h"
+#include "render/frame_passes.h"
 #include "render/light_sampling.h"
 #include "render/pixel_sampler.h"
 
@@ -117,6 +118,7 @@ std::vector<std::string> available_aov_names(const RenderScene& scene) {
   for (const Look* look : scene.looks())
     for (const AovChannel& channel : look->aov_channels())
       if (std::find(names.begin(), names.end(), channel.name) == names.end()) names.push_back(channel.name);
+  for (const std::string& name : frame_pass_aov_names(scene)) names.push_back(name);
   return names;
 }
 
@@ -251,7 +253,15 @@ ImageBuffer render_image(const RenderScene& scene, const RenderOptions& options,
   const ImageSettings image = image_settings(scene, options);
   const RenderSettings& settings = image.settings;
   const Camera& camera = image.camera(scene);
-  const FilmLayout layout = make_film_layout(scene, options.aovs);
+  // The film carries what the image-space passes after the tile loop need (frame_passes.h).
+  const FramePlan plan = plan_frame(scene, options, settings);
+  FilmLayout layout = make_film_layout(scene, plan.film_aovs);
+  std::vector<std::string> asked_channels =
+      plan.extra_inputs ? make_film_layout(scene, options.aovs).channel_names : layout.channel_names;
+  for (const std::string& name : plan.media_aovs) {
+    layout.channel_names.push_back(name);
+    asked_channels.push_back(name);
+  }
   ImageBuffer film(settings.width, settings.height, layout.channel_names);
   const PixelSampler sampler(settings.spp, settings.seed, options.frame, settings.filter, settings.filter_radius);
   std::atomic<uint64_t> camera_rays{0}, shadow_rays{0};
@@ -316,12 +326,13 @@ ImageBuffer render_image(const RenderScene& scene, const RenderOptions& options,
     shadow_rays += tile_shadow_rays;
   });
 
+  ImageBuffer finished = finish_frame(std::move(film), plan, asked_channels);
   if (stats) {
     stats->seconds = seconds_since(start);
     stats->camera_rays = camera_rays;
     stats->shadow_rays = shadow_rays;
   }
-  return film;
+  return finished;
 }
 
 uint64_t trace_visibility_only(const RenderScene& scene, const RenderOptions& options, RenderStats* stats) {

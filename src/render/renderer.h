@@ -51,7 +51,9 @@ std::vector<std::string> available_aov_names(const RenderScene& scene);
 // Throws BadInput (at `where`) for an AOV name neither the renderer nor any look provides.
 void check_aov_names(const RenderScene& scene, const std::vector<std::string>& names, const SourceLocation& where);
 
-// Channels: R, G, B, A (linear, premultiplied by coverage), then the AOVs asked for.
+// Channels: R, G, B, A (linear, premultiplied by coverage), then the AOVs asked
+// for (those only the media passes write last). After the tile loop the
+// image-space media passes and the background run (render/frame_passes.h).
 ImageBuffer render_image(const RenderScene& scene, const RenderOptions& options, RenderStats* stats = nullptr);
 
 // The benchmark's baseline: exactly the camera and shadow rays render_image

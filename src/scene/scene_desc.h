@@ -19,6 +19,22 @@ namespace limner {
 
 enum class PixelFilter { Box, Tent };
 
+// The sheet the picture is painted on (docs/watercolor.md § Paper). It lives
+// in image space, fixed while the camera and the objects move: its grain is a
+// height field over the image's pixels (procedural, or an image file tiled over
+// them), lit as a relief by its own light, and it is what the watercolor's
+// granulation and dry brush respond to.
+struct PaperDesc {
+  float grain_size = 3.0f;   // procedural grain: feature size in pixels of the scene's image size
+  uint32_t grain_seed = 0;   // picks another sheet
+  int grain_octaves = 3;     // each half the size and amplitude of the previous
+  std::string grain_image;   // non-empty: a grey image tiled over the pixels (absolute path) instead
+  float relief = 0.12f;      // strength of the paper's own shading (0 = flat paper)
+  float light_azimuth_degrees = 135.0f;   // the relief light, in the image plane from +x toward +y (up)
+  float light_elevation_degrees = 45.0f;  // above the sheet
+  SourceLocation where;
+};
+
 struct RenderSettings {
   int width = 640;
   int height = 480;
@@ -26,7 +42,14 @@ struct RenderSettings {
   uint64_t seed = 0;
   Rgb paper = Rgb(1.0f, 1.0f, 1.0f);       // the canvas every look paints on (linear)
   Rgb background = Rgb(1.0f, 1.0f, 1.0f);  // colour where the camera sees no object (linear)
-  float background_alpha = 0.0f;           // A where no object is seen: 0 (transparent) by default
+  // A where no object is seen, the background (the paper) composited behind
+  // everything: 1 opaque, 0 transparent; unset = 1 when any object has a
+  // painted look (watercolor, painterly: the paper is part of the picture), else 0.
+  std::optional<float> background_alpha;
+  PaperDesc paper_sheet;   // grain and relief of `paper` (used when `effects` is on)
+  // The watercolor's media effects and the paper's grain and relief (docs/watercolor.md
+  // § Paper and media); false gives Lum & Ma's look exactly, on flat paper.
+  bool effects = true;
   PixelFilter filter = PixelFilter::Tent;
   float filter_radius = 1.0f;              // half-width in pixels (box default 0.5, tent 1.0)
 };

@@ -84,6 +84,49 @@ Mat4f read_transform(const Parameters& object) {
   return m * rotation_xyz_degrees(rotate) * s;
 }
 
+// render.paper: a colour, or {color, grain: {size | size_mm + dpi, seed, octaves, image}, relief: {…}}.
+void read_paper(const Parameters& render_params, RenderSettings& render) {
+  render.paper_sheet.where = render_params.location("paper");
+  const Json& render_object = render_params.object();
+  const auto paper = render_object.find("paper");
+  if (paper == render_object.end() || !paper->is_object()) {
+    render.paper = render_params.get_color("paper", render.paper);
+    return;
+  }
+  const Parameters p = render_params.child("paper");
+  PaperDesc& sheet = render.paper_sheet;
+  render.paper = p.get_color("color", render.paper);
+  if (const std::optional<Parameters> grain = p.optional_child("grain")) {
+    grain->accept("size_mm");
+    if (grain->has("size_mm")) {
+      // A size on the printed sheet: millimetres at the print resolution.
+      if (grain->has("size")) grain->fail("size", "give the grain size in pixels (size) or in millimetres (size_mm), not both");
+      const float millimetres = grain->get_float("size_mm", 0.25f, 1e-3f, 1000.0f);
+      const float dpi = grain->get_float("dpi", 300.0f, 1.0f, 10000.0f);
+      sheet.grain_size = millimetres / 25.4f * dpi;
+    } else {
+      sheet.grain_size = grain->get_float("size", sheet.grain_size, 0.25f, 4096.0f);
+      grain->accept("dpi");
+      if (grain->has("dpi")) grain->fail("dpi", "dpi applies to size_mm, the grain size on the printed sheet");
+    }
+    sheet.grain_seed = uint32_t(grain->get_number("seed", sheet.grain_seed, 0.0, 4294967295.0));
+    sheet.grain_octaves = grain->get_int("octaves", sheet.grain_octaves, 1, 8);
+    grain->accept("image");
+    if (grain->has("image")) {
+      const std::string image = grain->get_string("image", "");
+      sheet.grain_image = grain->document()->resolve_file(image, grain->location("image")).string();
+    }
+    grain->finish();
+  }
+  if (const std::optional<Parameters> relief = p.optional_child("relief")) {
+    sheet.relief = relief->get_float("strength", sheet.relief, 0.0f, 4.0f);
+    sheet.light_azimuth_degrees = relief->get_float("azimuth", sheet.light_azimuth_degrees, -360.0f, 360.0f);
+    sheet.light_elevation_degrees = relief->get_float("elevation", sheet.light_elevation_degrees, 1.0f, 90.0f);
+    relief->finish();
+  }
+  p.finish();
+}
+
 void read_render_settings(const Parameters& root, RenderSettings& render) {
   if (!root.has("render")) return;
   const Parameters p = root.child("render");
@@ -91,9 +134,13 @@ void read_render_settings(const Parameters& root, RenderSettings& render) {
   render.height = p.get_int("height", render.height, 1, 16384);
   render.spp = p.get_int("spp", render.spp, 1, 65536);
   render.seed = uint64_t(p.get_int("seed", int(render.seed), 0));
-  render.paper = p.get_color("paper", render.paper);
+  read_paper(p, render);
   render.background = p.get_color("background", render.paper);
-  render.background_alpha = p.get_float("background_alpha", render.background_alpha, 0.0f, 1.0f);
+  if (p.has("background_alpha"))
+    render.background_alpha = p.get_float("background_alpha", 1.0f, 0.0f, 1.0f);
+  else  // its default depends on the looks in use (scene_desc.h)
+    record_parameter(p, "background_alpha", "number", Json(), 0.0, 1.0);
+  render.effects = p.get_bool("effects", render.effects);
   const std::string filter = p.get_choice("filter", "tent", {"tent", "box"});
   render.filter = filter == "box" ? PixelFilter::Box : PixelFilter::Tent;
   render.filter_radius = p.get_float("filter_radius", render.filter == PixelFilter::Box ? 0.5f : 1.0f, 0.05f, 4.0f);

@@ -51,9 +51,24 @@ std::vector<Row> scene_rows() {
       D("render.height", "Image height in pixels.").slider(16, 2048, 1),
       D("render.spp", "Samples per pixel: stratified, jittered, seeded by seed, pixel, sample and frame.").slider(1, 256, 1),
       D("render.seed", "Changes every sample position; the same seed gives the same bytes.").slider(0, 100, 1),
-      D("render.paper", "The canvas every look paints on: the watercolor's paper, the painter's ground."),
-      D("render.background", "The colour written in PNG/TIFF where no object is seen (A = 0 there)."),
-      D("render.background_alpha", "Reserved for opaque backgrounds; pixels without objects have A = 0."),
+      D("render.paper", "The canvas every look paints on: a colour, or {color, grain, relief} (docs/watercolor.md § Paper)."),
+      D("render.paper.color", "The paper's colour: the watercolor's paper, the painter's ground."),
+      D("render.paper.grain", "The paper's grain, a height field fixed to the image (it does not move with the camera)."),
+      D("render.paper.grain.size", "Procedural grain: feature size in pixels of the scene's image size.").slider(0.5, 32, 0.25),
+      D("render.paper.grain.size_mm", "Procedural grain: feature size in millimetres on the printed sheet (with dpi)."),
+      D("render.paper.grain.dpi", "The print resolution size_mm is measured at, in dots per inch."),
+      D("render.paper.grain.seed", "Another sheet of the same grain.").slider(0, 31, 1),
+      D("render.paper.grain.octaves", "Noise octaves of the grain, each half the size of the previous.").slider(1, 8, 1),
+      D("render.paper.grain.image", "A grey image tiled over the pixels as the grain's height, instead of noise."),
+      D("render.paper.relief", "The paper's own shading: its grain lit by a light of its own."),
+      D("render.paper.relief.strength", "How strongly the grain's relief shades the paper; 0 is flat.").slider(0, 1, 0.01),
+      D("render.paper.relief.azimuth", "The relief light's direction in the image, degrees from +x toward up.")
+          .slider(-180, 180, 1),
+      D("render.paper.relief.elevation", "The relief light's height above the sheet, in degrees.").slider(1, 90, 1),
+      D("render.effects", "The watercolor's media effects, paper grain and relief; off gives Lum & Ma's look exactly."),
+      D("render.background", "The colour behind every object (the paper by default), opaque or as the PNG/TIFF colour where A = 0."),
+      D("render.background_alpha", "1 puts the background (the paper) behind everything, 0 leaves it transparent; default 1 for painted looks.")
+          .slider(0, 1, 0.01),
       D("render.filter", "Pixel filter, tent or box, sampled by importance so every sample has weight 1."),
       D("render.filter_radius", "The pixel filter's half-width in pixels.").slider(0.05, 4, 0.05),
       // camera
@@ -190,6 +205,31 @@ std::vector<Row> watercolor_rows() {
       D(texture + "method", "fast: Fast LIC at the vertices during preparation; exact: LIC per shading point.")
           .geometry(),
   };
+  // The media effects (look/layer_effects.h), for the whole style and per layer.
+  rows.push_back(D("watercolor:effects", "The media effects of every layer (docs/watercolor.md § Paper and media)."));
+  rows.push_back(D(layer + "effects", "This layer's media effects, over the style's effects key by key."));
+  for (const std::string& prefix : {std::string("watercolor:effects."), layer + "effects."}) {
+    rows.push_back(D(prefix + "turbulence", "Pigment density varying with object-space noise: thickness × (1 ± this).")
+                       .slider(0, 1, 0.01));
+    rows.push_back(D(prefix + "turbulence_scale", "The turbulence noise's feature size, in object units.")
+                       .slider(0.01, 4, 0.01));
+    rows.push_back(D(prefix + "granulation", "Pigment settling in the paper's valleys, times the paint's granulation.")
+                       .slider(0, 2, 0.01));
+    rows.push_back(D(prefix + "edge_darkening", "Pigment carried to where the wash ends: thickness × (1 + this) at the edge.")
+                       .slider(0, 2, 0.01));
+    rows.push_back(D(prefix + "edge_width", "How far into the wash its edge darkens, in pixels.").slider(0.5, 16, 0.5));
+    rows.push_back(D(prefix + "edge_threshold", "The thickness below which the wash has ended.").slider(0, 0.3, 0.005));
+    rows.push_back(D(prefix + "dry_brush", "Paper peaks left bare where the layer is thin; 0 is off.").slider(0, 1, 0.01));
+    rows.push_back(D(prefix + "dry_brush_threshold", "The thickness below which dry brush leaves paper.")
+                       .slider(0.01, 1, 0.01));
+    rows.push_back(D(prefix + "bleeding", "Wet-in-wet: how much pigment spreads to its neighbours; 0 is off.")
+                       .slider(0, 1, 0.01));
+    rows.push_back(D(prefix + "bleeding_radius", "How far pigment bleeds, in pixels.").slider(1, 32, 0.5));
+    rows.push_back(D(prefix + "bleeding_depth", "The depth step, relative to the distance, that stops bleeding.")
+                       .slider(0, 0.2, 0.005));
+    rows.push_back(D(prefix + "wobble", "Wash boundaries displaced by up to this many pixels; 0 is off.").slider(0, 8, 0.1));
+    rows.push_back(D(prefix + "wobble_scale", "The wobble's feature size in pixels.").slider(4, 200, 1));
+  }
   return rows;
 }
 

@@ -20,7 +20,7 @@ constexpr float kHeight = 2.4f;  // orthographic view height in world units
 
 std::string sphere_scene(const std::string& style, const std::string& mesh = "builtin:sphere") {
   return R"({
-    "render": {"width": 96, "height": 96, "spp": 16, "filter": "box"},
+    "render": {"width": 96, "height": 96, "spp": 16, "filter": "box", "background_alpha": 0},
     "camera": {"type": "orthographic", "height": 2.4, "position": [0, 0, 5], "look_at": [0, 0, 0]},
     "lights": [{"type": "directional", "direction": [-1, -1, -1]}, {"type": "ambient", "intensity": 0.2}],
     "objects": [{"name": "ball", "mesh": ")" + mesh + R"(", "style": "paint"}],

@@ -38,7 +38,7 @@ int channel(const ImageBuffer& image, const std::string& name) {
 // its centre, so values compare with the centre's.
 std::string sphere_scene(const std::string& layers, const std::string& light = "[-1, -1, -1]") {
   return R"({
-    "render": {"width": 64, "height": 64, "spp": 1, "filter": "box", "filter_radius": 0.06, "paper": [1, 1, 1]},
+    "render": {"effects": false, "width": 64, "height": 64, "spp": 1, "filter": "box", "filter_radius": 0.06, "paper": [1, 1, 1]},
     "camera": {"type": "orthographic", "height": 2.4, "position": [0, 0, 5], "look_at": [0, 0, 0]},
     "lights": [{"type": "directional", "direction": )" +
          light + R"(, "intensity": 1}],
@@ -124,7 +124,7 @@ TEST(WatercolorRender, EdgeSofteningFollowsVDotN) {
 
 TEST(WatercolorRender, TwoLayersCompositeByKubelkaMunkOverThePaper) {
   const char* scene_text = R"({
-    "render": {"width": 32, "height": 32, "spp": 1, "filter": "box", "paper": [0.9, 0.85, 0.7]},
+    "render": {"effects": false, "width": 32, "height": 32, "spp": 1, "filter": "box", "paper": [0.9, 0.85, 0.7]},
     "camera": {"type": "orthographic", "height": 2.4, "position": [0, 0, 5], "look_at": [0, 0, 0]},
     "lights": [{"type": "directional", "direction": [0, 0, -1]}],
     "objects": [{"mesh": "builtin:sphere", "style": "wc"}],
@@ -135,12 +135,26 @@ TEST(WatercolorRender, TwoLayersCompositeByKubelkaMunkOverThePaper) {
   })";
   const ImageBuffer image = render(scene_from_json(scene_text));
   const Paint& yellow = *find_builtin_paint("cadmium_yellow");
-  // The second listed layer lies on top of the first.
+  // The second listed layer lies on top of the first; the glaze is built from
+  // the paper upward (DESIGN.md §3): R1 = Rb + Tb²·Rp/(1 − Rb·Rp), then
+  // R = Rt + Tt²·R1/(1 − Rt·R1).
   const KmLayer bottom = km_layer(yellow.K, yellow.S, 0.7f);
   const KmLayer top = km_layer(Rgb(0.2f, 0.5f, 1.5f), Rgb(0.3f, 0.2f, 0.1f), 0.4f);
-  const Rgb expected = km_over_paper(km_stack(top, bottom), Rgb(0.9f, 0.85f, 0.7f));
-  const Rgb wrong_order = km_over_paper(km_stack(bottom, top), Rgb(0.9f, 0.85f, 0.7f));
+  const Rgb paper(0.9f, 0.85f, 0.7f);
+  Rgb expected, stack_first, wrong_order;
+  for (int c = 0; c < 3; ++c) {
+    const double Rp = paper[c], Rb = bottom.R[c], Tb = bottom.T[c], Rt = top.R[c], Tt = top.T[c];
+    const double R1 = Rb + Tb * Tb * Rp / (1.0 - Rb * Rp);
+    expected[c] = float(Rt + Tt * Tt * R1 / (1.0 - Rt * R1));
+    const double R1_swapped = Rt + Tt * Tt * Rp / (1.0 - Rt * Rp);  // the layers the other way round
+    wrong_order[c] = float(Rb + Tb * Tb * R1_swapped / (1.0 - Rb * R1_swapped));
+    const double Rt_on_b = Rt + Tt * Tt * Rb / (1.0 - Rt * Rb);
+    // The stack first (R, T of top over bottom), then the stack over the paper.
+    const double T_stack = Tt * Tb / (1.0 - Rt * Rb);
+    stack_first[c] = float(Rt_on_b + T_stack * T_stack * Rp / (1.0 - Rt_on_b * Rp));
+  }
   ASSERT_GT((expected - wrong_order).abs().maxCoeff(), 0.01f);  // the test can tell the order
+  ASSERT_GT((expected - stack_first).abs().maxCoeff(), 2e-4f);  // and the paper-upward composite
   for (int c = 0; c < 3; ++c) {
     EXPECT_NEAR(image.at(16, 16, c), expected[c], 1e-5f) << c;
     EXPECT_NEAR(image.at(10, 20, c), expected[c], 1e-5f) << c;
@@ -153,7 +167,7 @@ TEST(WatercolorRender, APaintGivenByItsLookOverWhiteAndBlackLooksSoAtUnitThickne
   const Rgb over_white(0.8f, 0.5f, 0.3f), over_black(0.1f, 0.06f, 0.02f);
   for (const Rgb& paper : {Rgb(1, 1, 1), Rgb(0, 0, 0)}) {
     const std::string text = R"({
-      "render": {"width": 16, "height": 16, "spp": 1, "filter": "box", "paper": [)" +
+      "render": {"effects": false, "width": 16, "height": 16, "spp": 1, "filter": "box", "paper": [)" +
                              std::to_string(paper[0]) + "," + std::to_string(paper[1]) + "," + std::to_string(paper[2]) + R"(]},
       "camera": {"type": "orthographic", "height": 2.4, "position": [0, 0, 5], "look_at": [0, 0, 0]},
       "lights": [{"type": "directional", "direction": [0, 0, -1]}],
@@ -193,7 +207,7 @@ SceneDesc cylinder_scene(const std::string& follow, const std::string& method = 
   // A cylinder along Y (radius 0.5), facing an orthographic camera, lit from
   // the camera so that only the texture varies the paint.
   SceneDesc scene = scene_from_json(R"({
-    "render": {"width": 128, "height": 128, "spp": 1, "filter": "box"},
+    "render": {"effects": false, "width": 128, "height": 128, "spp": 1, "filter": "box"},
     "camera": {"type": "orthographic", "height": 1.2, "position": [0, 0, 5], "look_at": [0, 0, 0]},
     "lights": [{"type": "directional", "direction": [0, 0, -1]}],
     "objects": [{"mesh": "builtin:cylinder", "style": "wc"}],
@@ -265,7 +279,7 @@ TEST(WatercolorRender, ATranslatedObjectCarriesItsTextureAndColourExactly) {
       return "[" + std::to_string(p.x()) + "," + std::to_string(p.y()) + "," + std::to_string(p.z()) + "]";
     };
     return R"({
-      "render": {"width": 48, "height": 40, "spp": 2},
+      "render": {"effects": false, "width": 48, "height": 40, "spp": 2},
       "camera": {"fov": 35, "position": )" + v(Vec3f(2, 1.5f, 3.5f) + d) + R"(, "look_at": )" + v(Vec3f(0, 0.5f, 0) + d) + R"(},
       "lights": [{"type": "directional", "direction": [0.5, -0.75, -0.5]}],
       "objects": [{"mesh": "builtin:teapot", "style": "wc", "transform": {"translate": )" + v(d) + R"(}}],

@@ -261,8 +261,10 @@ TEST(SwatchChart, LayoutAndColoursAsDocumented) {
       expect_pixel(2 * g + 5 * p + k * p + s / 2, y, layer.R, paints[i].name + " over black");
     }
     for (int j = 0; j < n; ++j) {
-      const KmLayer glaze = km_stack(km_layer(paints[i].K, paints[i].S, 1.0f), km_layer(paints[j].K, paints[j].S, 1.0f));
-      expect_pixel(g + j * p + s / 2, 2 * g + n * p + i * p + s / 2, km_over_paper(glaze, Rgb::Ones()),
+      // Composited from the paper upward (DESIGN.md §3): paint j on white, paint i over it.
+      const Rgb on_paper = km_over_paper(km_layer(paints[j].K, paints[j].S, 1.0f), Rgb::Ones());
+      expect_pixel(g + j * p + s / 2, 2 * g + n * p + i * p + s / 2,
+                   km_over_paper(km_layer(paints[i].K, paints[i].S, 1.0f), on_paper),
                    paints[i].name + " over " + paints[j].name);
     }
   }

@@ -35,9 +35,17 @@ TEST(PreviewRenderOptions, ASizeAndSampleOverrideEqualsASceneOfThatSize) {
   options.height = 18;
   options.spp = 2;
   const ImageBuffer overridden = render_image(render_scene, options);
-  const SceneDesc smaller = testing::scene_from_json(kScene, {"render.width=24", "render.height=18", "render.spp=2"});
+  // The media effects' lengths (the paper's grain, edge widths) are pixels of
+  // the scene's own size, so a preview shows the final picture's paper; a
+  // scene of the smaller size has a finer paper. Without them the two agree.
+  const SceneDesc flat = testing::scene_from_json(kScene, {"render.effects=false"});
+  const RenderScene flat_scene(flat);
+  const ImageBuffer flat_overridden = render_image(flat_scene, options);
+  const SceneDesc smaller =
+      testing::scene_from_json(kScene, {"render.width=24", "render.height=18", "render.spp=2", "render.effects=false"});
   const RenderScene smaller_scene(smaller);
-  EXPECT_TRUE(same_pixels(overridden, render_image(smaller_scene, RenderOptions{})));
+  EXPECT_TRUE(same_pixels(flat_overridden, render_image(smaller_scene, RenderOptions{})));
+  EXPECT_FALSE(same_pixels(overridden, flat_overridden));
   // Overrides equal to the scene's own settings change nothing.
   RenderOptions same;
   same.width = 48;
@@ -81,12 +89,15 @@ TEST(PreviewRenderOptions, ALayerAloneIsThatLayerOverThePaper) {
   const RenderScene unlit_render(unlit_scene);
   EXPECT_TRUE(same_pixels(alone, render_image(unlit_render, RenderOptions{})));
   // A layer no stack has leaves bare paper wherever the sphere is.
+  // (The paper's relief shades it: paper.shade.)
   RenderOptions missing;
   missing.solo_layer = 7;
+  missing.aovs = {"paper.shade"};
   const ImageBuffer bare = render_image(render_scene, missing);
   const Rgb paper = scene.render.paper;
   const float* centre = bare.pixel(24, 18);
-  for (int c = 0; c < 3; ++c) EXPECT_NEAR(centre[c], paper[c], 1e-5f);
+  const float shade = centre[bare.channel_index("paper.shade")];
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(centre[c], std::min(1.0f, paper[c] * shade), 1e-5f);
   EXPECT_NEAR(centre[3], 1.0f, 1e-6f);
   // The looks name their layers for the page.
   EXPECT_EQ(render_scene.looks().front()->layer_names().size(), 2u);

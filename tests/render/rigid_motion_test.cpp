@@ -22,9 +22,11 @@
 namespace limner {
 namespace {
 
+// Transparent and without the media effects: the paper and its grain stay
+// with the image, not the object (tests/media/media_render_test.cpp).
 std::string scene_text(const std::string& look, const std::string& camera, const std::string& tracks) {
   return R"({
-  "render": {"width": 160, "height": 128, "spp": 4},
+  "render": {"width": 160, "height": 128, "spp": 4, "background_alpha": 0, "effects": false},
   "camera": )" + camera + R"(,
   "lights": [{"type": "directional", "direction": [-0.4, -0.6, -0.7]}, {"type": "ambient", "intensity": 0.3}],
   "objects": [{"mesh": "builtin:teapot", "style": "paint", "subdivision": 1,

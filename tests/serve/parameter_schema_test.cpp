@@ -303,13 +303,13 @@ TEST(ParameterSchema, KindSwitchingChoicesNameTheKeysEveryKindAccepts) {
   point["lights"][0]["type"] = "point";
   EXPECT_FALSE(loads(point));
 
-  // Every layer kind has a paint, a texture, a thickness gain and edge softening (docs/watercolor.md).
+  // Every layer kind has a paint, a texture, a thickness gain, edge softening and media effects (docs/watercolor.md).
   const Json demo = build_parameter_schema(demo_scene_document());
   const Json* kind = entry_at(demo, "/styles/watercolor/layers/0/kind");
   ASSERT_NE(kind, nullptr);
   ASSERT_TRUE(kind->value("switches_kind", false));
   EXPECT_EQ(strings_of((*kind)["common_keys"]),
-            (std::vector<std::string>{"edge_softening", "kind", "paint", "texture", "thickness_gain"}));
+            (std::vector<std::string>{"edge_softening", "effects", "kind", "paint", "texture", "thickness_gain"}));
   for (const char* same : {"/styles/watercolor/layers/0/texture/follow", "/objects/0/style"}) {
     const Json* entry = entry_at(demo, same);
     ASSERT_NE(entry, nullptr) << same;

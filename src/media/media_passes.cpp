@@ -1,0 +1,294 @@
+// The frame's image-space media passes and the final Kubelka–Munk mixing
+// over the paper (see media_passes.h).
+#include "media/media_passes.h"
+
+#include "media/bleeding.h"
+#include "media/distance_transform.h"
+#include "media/paper_grain.h"
+#include "media/thickness_effects.h"
+#include "media/wobble.h"
+#include "pigment/kubelka_munk.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace limner {
+
+namespace {
+
+// A depth step, relative to the distance, that is a silhouette for edge darkening.
+constexpr float kSilhouetteDepthStep = 0.05f;
+
+int channel_or_fail(const ImageBuffer& film, const std::string& name) {
+  const int index = film.channel_index(name);
+  if (index < 0) throw_render_error("media passes: the film has no channel '" + name + "'");
+  return index;
+}
+
+std::string layer_aov(int layer, const char* what) { return "layer" + std::to_string(layer) + "." + what; }
+
+FrameGeometry read_geometry(const ImageBuffer& film) {
+  FrameGeometry g;
+  g.width = film.width();
+  g.height = film.height();
+  const int id = channel_or_fail(film, "objectid"), z = channel_or_fail(film, "Z");
+  g.object.resize(size_t(g.width) * g.height);
+  g.depth.resize(g.object.size());
+  for (int y = 0; y < g.height; ++y)
+    for (int x = 0; x < g.width; ++x) {
+      const size_t i = g.index(x, y);
+      g.object[i] = int(std::lround(film.at(x, y, id))) - 1;
+      g.depth[i] = film.at(x, y, z);
+    }
+  return g;
+}
+
+const MediaLayer* media_layer_at(const MediaFrame& frame, int object, int layer) {
+  if (object < 0 || size_t(object) >= frame.object_layers.size()) return nullptr;
+  const std::vector<MediaLayer>& layers = frame.object_layers[object];
+  return size_t(layer) < layers.size() ? &layers[layer] : nullptr;
+}
+
+// Edge darkening: how far each pixel lies inside its wash, and the thickness raised near the end.
+void darken_edges(LayerBuffer& layer, const FrameGeometry& g, float pixel_scale, std::vector<float>* weights_out) {
+  std::vector<uint8_t> seeds(layer.thickness.size());
+  bool any = false;
+  float widest = 0.0f;
+  for (int y = 0; y < g.height; ++y)
+    for (int x = 0; x < g.width; ++x) {
+      const size_t i = g.index(x, y);
+      if (!layer.has(i) || !(layer.thickness[i] > layer.layer[i]->effects.edge_threshold)) {
+        seeds[i] = 1;  // outside the wash
+        continue;
+      }
+      if (layer.layer[i]->effects.edge_darkening > 0.0f) {
+        any = true;
+        widest = std::max(widest, layer.layer[i]->effects.edge_width / pixel_scale);
+      }
+      // A silhouette against a nearer object (or the same object nearer): this
+      // side's wash ends here; the nearer side finds this pixel one away.
+      auto behind = [&](int qx, int qy) {
+        if (qx < 0 || qy < 0 || qx >= g.width || qy >= g.height) return false;
+        const size_t q = g.index(qx, qy);
+        if (g.object[q] < 0) return false;
+        return (g.object[q] != g.object[i] && g.depth[q] < g.depth[i]) ||
+               g.depth[i] - g.depth[q] > kSilhouetteDepthStep * g.depth[i];
+      };
+      if (behind(x - 1, y) || behind(x + 1, y) || behind(x, y - 1) || behind(x, y + 1)) seeds[i] = 1;
+    }
+  if (!any) return;
+  const std::vector<float> distance = distance_to_seeds(seeds, g.width, g.height, widest);
+  for (size_t i = 0; i < distance.size(); ++i) {
+    if (!layer.has(i)) continue;
+    const LayerEffects& e = layer.layer[i]->effects;
+    if (e.edge_darkening <= 0.0f || !(layer.thickness[i] > e.edge_threshold)) continue;
+    const float weight = edge_weight(distance[i], e.edge_width / pixel_scale);
+    layer.thickness[i] *= 1.0f + e.edge_darkening * weight;
+    if (weights_out) (*weights_out)[i] = weight;
+  }
+}
+
+// Optional AOV output: a channel index and the values to copy into it.
+struct AovOut {
+  int channel = -1;
+  std::vector<float> values;
+
+  AovOut(const ImageBuffer& film, const std::string& name, size_t count) : channel(film.channel_index(name)) {
+    if (channel >= 0) values.assign(count, 0.0f);
+  }
+  std::vector<float>* target() { return channel >= 0 ? &values : nullptr; }
+  void write(ImageBuffer& film) const {
+    if (channel < 0) return;
+    for (int y = 0; y < film.height(); ++y)
+      for (int x = 0; x < film.width(); ++x) film.at(x, y, channel) = values[size_t(y) * film.width() + x];
+  }
+};
+
+// R and T of one paint as functions of thickness, tabulated over [0, kTableEnd]
+// and interpolated linearly (errors ~1e-6), since the mixing below evaluates
+// two stacks per pixel; thicker layers are evaluated exactly.
+class KmTable {
+ public:
+  static constexpr int kSteps = 1024;
+  static constexpr float kTableEnd = 4.0f;
+
+  KmTable(const Rgb& K, const Rgb& S) : K_(K), S_(S) {
+    for (int k = 0; k <= kSteps + 1; ++k) {
+      const KmLayer layer = km_layer(K, S, kTableEnd * float(k) / float(kSteps));
+      R_.push_back(layer.R);
+      T_.push_back(layer.T);
+    }
+  }
+  KmLayer operator()(float t) const {
+    const float position = t * (float(kSteps) / kTableEnd);
+    if (!(position < float(kSteps))) return km_layer(K_, S_, t);
+    const int k = int(position);
+    const float f = position - float(k);
+    return {R_[k] + f * (R_[k + 1] - R_[k]), T_[k] + f * (T_[k + 1] - T_[k])};
+  }
+
+ private:
+  Rgb K_, S_;
+  std::vector<Rgb> R_, T_;
+};
+
+// R ← R_i + T_i²·R/(1 − R_i·R): one layer over what is already on the paper.
+Rgb over(const KmLayer& layer, const Rgb& below) {
+  return layer.R + layer.T * layer.T * below / (Rgb::Ones() - layer.R * below).max(1e-30f);
+}
+
+// Kubelka–Munk from the paper upward over the layers present at pixel i
+// (of object `object`, whose paints `tables` holds); `traced`: with the
+// thickness and paint the tile loop mixed.
+Rgb mix_layers(const std::vector<LayerBuffer>& layers, const std::vector<std::vector<float>>& thickness,
+               const std::vector<KmTable>& tables, size_t i, const Rgb& paper, int solo_layer, bool traced) {
+  Rgb reflectance = paper;
+  for (size_t n = 0; n < layers.size(); ++n) {
+    if (solo_layer >= 0 && int(n) != solo_layer) continue;
+    const LayerBuffer& layer = layers[n];
+    if (!layer.has(i)) continue;
+    const float t = traced ? thickness[n][i] : layer.thickness[i];
+    if (t <= 0.0f) continue;
+    const bool own_paint = traced || layer.K.empty() ||
+                           ((layer.K[i] == layer.layer[i]->K).all() && (layer.S[i] == layer.layer[i]->S).all());
+    reflectance = over(own_paint ? tables[n](t) : km_layer(layer.K[i], layer.S[i], t), reflectance);
+  }
+  return reflectance;
+}
+
+void run_passes(ImageBuffer& film, const MediaFrame& frame, const PaperField& paper, int layer_count) {
+  const FrameGeometry g = read_geometry(film);
+  const size_t count = size_t(g.width) * g.height;
+  std::vector<LayerBuffer> layers(layer_count);
+  std::vector<std::vector<float>> traced(layer_count);  // the thickness as the tile loop mixed it
+  for (int n = 0; n < layer_count; ++n) {
+    LayerBuffer& layer = layers[n];
+    const int channel = channel_or_fail(film, layer_aov(n, "thickness"));
+    layer.thickness.resize(count);
+    layer.layer.resize(count);
+    for (int y = 0; y < g.height; ++y)
+      for (int x = 0; x < g.width; ++x) {
+        const size_t i = g.index(x, y);
+        const MediaLayer* media = media_layer_at(frame, g.object[i], n);
+        layer.layer[i] = media;
+        layer.thickness[i] = media ? film.at(x, y, channel) : 0.0f;
+      }
+    traced[n] = layer.thickness;
+  }
+
+  const float scale = frame.pixel_scale;
+  for (int n = 0; n < layer_count; ++n) {
+    LayerBuffer& layer = layers[n];
+    bool wobble = false, bleeding = false;
+    for (size_t i = 0; i < count; ++i)
+      if (layer.layer[i]) {
+        wobble = wobble || layer.layer[i]->effects.wobble > 0.0f;
+        bleeding = bleeding || layer.layer[i]->effects.bleeding > 0.0f;
+      }
+    if (wobble) wobble_layer(layer, g, scale);
+    AovOut bled(film, layer_aov(n, "bleeding"), count);
+    if (bleeding) {
+      const std::vector<float> before = layer.thickness;
+      bleed_layer(layer, g, scale);
+      if (bled.target())
+        for (size_t i = 0; i < count; ++i) bled.values[i] = layer.thickness[i] - before[i];
+    }
+    AovOut edge(film, layer_aov(n, "edge"), count);
+    darken_edges(layer, g, scale, edge.target());
+    AovOut granulation(film, layer_aov(n, "granulation"), count);
+    AovOut dry(film, layer_aov(n, "dry_brush"), count);
+    AovOut pigment(film, layer_aov(n, "pigment"), count);
+    for (size_t i = 0; i < count; ++i) {
+      const MediaLayer* media = layer.layer[i];
+      if (!media) continue;
+      const float h = paper.height_field[i];
+      const float factor = granulation_factor(h, media->effects.granulation * media->granulation);
+      layer.thickness[i] *= factor;
+      if (granulation.target()) granulation.values[i] = factor;
+      if (dry_brush_bare(layer.thickness[i], h, media->effects.dry_brush, media->effects.dry_brush_threshold)) {
+        layer.thickness[i] = 0.0f;
+        if (dry.target()) dry.values[i] = 1.0f;
+      }
+      if (pigment.target()) pigment.values[i] = layer.thickness[i];
+    }
+    for (const AovOut* out : {&bled, &edge, &granulation, &dry, &pigment}) out->write(film);
+  }
+
+  // Mix again where a media layer is: add coverage × (new − as traced).
+  std::vector<std::vector<KmTable>> tables(frame.object_layers.size());
+  for (size_t object = 0; object < tables.size(); ++object)
+    for (const MediaLayer& media : frame.object_layers[object]) tables[object].emplace_back(media.K, media.S);
+  const Rgb flat = frame.settings->paper;
+  tbb::parallel_for(0, g.height, [&](int y) {
+    for (int x = 0; x < g.width; ++x) {
+      const size_t i = g.index(x, y);
+      if (g.object[i] < 0 || size_t(g.object[i]) >= frame.object_layers.size() ||
+          frame.object_layers[g.object[i]].empty())
+        continue;
+      const Rgb sheet = (flat * paper.shade[i]).cwiseMin(1.0f);
+      const std::vector<KmTable>& paints = tables[g.object[i]];
+      const Rgb after = mix_layers(layers, traced, paints, i, sheet, frame.solo_layer, false);
+      const Rgb before = mix_layers(layers, traced, paints, i, flat, frame.solo_layer, true);
+      float* out = film.pixel(x, y);
+      const float coverage = out[3];
+      for (int c = 0; c < 3; ++c) out[c] += coverage * (after[c] - before[c]);
+    }
+  });
+}
+
+}  // namespace
+
+int media_layer_count(const MediaFrame& frame) {
+  size_t count = 0;
+  for (const std::vector<MediaLayer>& layers : frame.object_layers) count = std::max(count, layers.size());
+  return int(count);
+}
+
+std::vector<std::string> media_input_aovs(int layer_count) {
+  std::vector<std::string> names = {"Z", "objectid"};
+  for (int n = 0; n < layer_count; ++n) names.push_back(layer_aov(n, "thickness"));
+  return names;
+}
+
+std::vector<std::string> media_aov_names(int layer_count) {
+  std::vector<std::string> names = {"paper.height", "paper.shade"};
+  for (int n = 0; n < layer_count; ++n)
+    for (const char* what : {"edge", "granulation", "dry_brush", "bleeding", "pigment"}) names.push_back(layer_aov(n, what));
+  return names;
+}
+
+void finish_media_frame(ImageBuffer& film, const MediaFrame& frame) {
+  const RenderSettings& settings = *frame.settings;
+  const float alpha = frame.background_alpha;
+  std::shared_ptr<const PaperField> paper;
+  if (settings.effects) {
+    const int layer_count = media_layer_count(frame);
+    const bool paper_aovs = film.channel_index("paper.height") >= 0 || film.channel_index("paper.shade") >= 0;
+    if (layer_count > 0 || alpha > 0.0f || paper_aovs)
+      paper = paper_field(settings.paper_sheet, film.width(), film.height(), frame.pixel_scale);
+    if (layer_count > 0) run_passes(film, frame, *paper, layer_count);
+    if (paper_aovs)
+      for (const auto& [name, values] : {std::pair{"paper.height", &paper->height_field}, std::pair{"paper.shade", &paper->shade}}) {
+        const int channel = film.channel_index(name);
+        if (channel < 0) continue;
+        for (int y = 0; y < film.height(); ++y)
+          for (int x = 0; x < film.width(); ++x) film.at(x, y, channel) = (*values)[size_t(y) * film.width() + x];
+      }
+  }
+  // The background behind everything: the paper (with its relief), part of the picture.
+  if (alpha <= 0.0f) return;
+  tbb::parallel_for(0, film.height(), [&](int y) {
+    for (int x = 0; x < film.width(); ++x) {
+      float* out = film.pixel(x, y);
+      const float behind = (1.0f - out[3]) * alpha;
+      if (behind <= 0.0f) continue;
+      const Rgb background = paper ? Rgb((settings.background * paper->shade_at(x, y)).cwiseMin(1.0f)) : settings.background;
+      for (int c = 0; c < 3; ++c) out[c] += behind * background[c];
+      out[3] += behind;
+    }
+  });
+}
+
+}  // namespace limner

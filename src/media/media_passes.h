@@ -1,0 +1,55 @@
+// The image-space passes that finish a frame (issue 13; docs/watercolor.md
+// § Paper and media): after ray tracing, over full-frame buffers, the media
+// effects of every watercolor layer (wobble, bleeding, edge darkening,
+// granulation, dry brush) act on the layers' pigment thickness, the layers
+// are mixed again by Kubelka–Munk from the paper (with its grain and relief)
+// upward, and the paper is put behind everything as the output's alpha
+// choice asks. Every buffer is a pure function of the whole frame, so the
+// result does not depend on tiles, threads, or whether `render` or `serve`
+// made it.
+//
+// The tile loop's colour is kept exactly where nothing changes: each pixel
+// gets coverage × (KM(thickness after the effects, paper with relief) −
+// KM(thickness as traced, flat paper)) added, so with every effect at 0 and
+// flat paper the added term is exactly 0.
+#pragma once
+
+#include "io/image_buffer.h"
+#include "look/layer_effects.h"
+#include "scene/scene_desc.h"
+
+#include <string>
+#include <vector>
+
+namespace limner {
+
+struct MediaFrame {
+  const RenderSettings* settings = nullptr;  // paper, paper_sheet, background, effects
+  float background_alpha = 0.0f;             // resolved (RenderSettings::background_alpha)
+  float pixel_scale = 1.0f;                  // pixels of the scene's image size per pixel of this one
+  // By object index (the film's objectid − 1): the media layers of its look, empty for none.
+  std::vector<std::vector<MediaLayer>> object_layers;
+  int solo_layer = -1;  // RenderOptions::solo_layer: only this layer is mixed
+};
+
+// The most media layers any object has (0: the passes have nothing to do).
+int media_layer_count(const MediaFrame& frame);
+
+// What the passes read from the film besides R, G, B, A: Z, objectid and
+// layerN.thickness for N < layer_count.
+std::vector<std::string> media_input_aovs(int layer_count);
+
+// The AOVs the passes can write: paper.height, paper.shade, and per layer N
+// layerN.edge (edge darkening's weight), layerN.granulation (its factor),
+// layerN.dry_brush (1 where the paper is left bare), layerN.bleeding (the
+// thickness bleeding added or took), layerN.pigment (the thickness mixed).
+std::vector<std::string> media_aov_names(int layer_count);
+
+// Runs the passes on `film` (channels R, G, B, A premultiplied, the inputs
+// above, and any media AOV channels to fill) when the scene's effects are on
+// and some object has media layers or the paper has grain; then composites
+// the background (the paper, with its relief when effects are on) behind
+// everything with background_alpha. Nothing else in the film changes.
+void finish_media_frame(ImageBuffer& film, const MediaFrame& frame);
+
+}  // namespace limner

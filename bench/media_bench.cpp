@@ -65,7 +65,7 @@ double mean_frame_change(const std::vector<std::string>& effects) {
   for (int frame = 0; frame < 12; ++frame) {
     const SceneDesc scene = load_demo_scene(with(
         {"render.width=320", "render.height=240", "render.spp=4",
-         "objects.0.transform.rotate=[0," + std::to_string(2 * frame) + ",0]"},
+         "objects.0.transform={\"rotate\": [0, " + std::to_string(2 * frame) + ", 0]}"},
         effects));
     const RenderScene render_scene(scene);
     const ImageBuffer image = render_image(render_scene, RenderOptions{});
@@ -94,6 +94,7 @@ void bench_flicker() {
 }  // namespace
 
 int main() {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // each line as it is measured
   bench_full_hd();
   bench_flicker();
   return 0;

@@ -36,12 +36,13 @@ FrameGeometry read_geometry(const ImageBuffer& film) {
   const int id = channel_or_fail(film, "objectid"), z = channel_or_fail(film, "Z");
   g.object.resize(size_t(g.width) * g.height);
   g.depth.resize(g.object.size());
-  for (int y = 0; y < g.height; ++y)
+  tbb::parallel_for(0, g.height, [&](int y) {
     for (int x = 0; x < g.width; ++x) {
       const size_t i = g.index(x, y);
       g.object[i] = int(std::lround(film.at(x, y, id))) - 1;
       g.depth[i] = film.at(x, y, z);
     }
+  });
   return g;
 }
 
@@ -52,20 +53,17 @@ const MediaLayer* media_layer_at(const MediaFrame& frame, int object, int layer)
 }
 
 // Edge darkening: how far each pixel lies inside its wash, and the thickness raised near the end.
-void darken_edges(LayerBuffer& layer, const FrameGeometry& g, float pixel_scale, std::vector<float>* weights_out) {
+// `widest`: the largest edge width of the layer's paints, in this image's pixels (0: none darkens).
+void darken_edges(LayerBuffer& layer, const FrameGeometry& g, float pixel_scale, float widest,
+                  std::vector<float>* weights_out) {
+  if (widest <= 0.0f) return;
   std::vector<uint8_t> seeds(layer.thickness.size());
-  bool any = false;
-  float widest = 0.0f;
-  for (int y = 0; y < g.height; ++y)
+  tbb::parallel_for(0, g.height, [&](int y) {
     for (int x = 0; x < g.width; ++x) {
       const size_t i = g.index(x, y);
       if (!layer.has(i) || !(layer.thickness[i] > layer.layer[i]->effects.edge_threshold)) {
         seeds[i] = 1;  // outside the wash
         continue;
-      }
-      if (layer.layer[i]->effects.edge_darkening > 0.0f) {
-        any = true;
-        widest = std::max(widest, layer.layer[i]->effects.edge_width / pixel_scale);
       }
       // A silhouette against a nearer object (or the same object nearer): this
       // side's wash ends here; the nearer side finds this pixel one away.
@@ -78,16 +76,16 @@ void darken_edges(LayerBuffer& layer, const FrameGeometry& g, float pixel_scale,
       };
       if (behind(x - 1, y) || behind(x + 1, y) || behind(x, y - 1) || behind(x, y + 1)) seeds[i] = 1;
     }
-  if (!any) return;
+  });
   const std::vector<float> distance = distance_to_seeds(seeds, g.width, g.height, widest);
-  for (size_t i = 0; i < distance.size(); ++i) {
-    if (!layer.has(i)) continue;
+  tbb::parallel_for(size_t(0), distance.size(), [&](size_t i) {
+    if (!layer.has(i)) return;
     const LayerEffects& e = layer.layer[i]->effects;
-    if (e.edge_darkening <= 0.0f || !(layer.thickness[i] > e.edge_threshold)) continue;
+    if (e.edge_darkening <= 0.0f || !(layer.thickness[i] > e.edge_threshold)) return;
     const float weight = edge_weight(distance[i], e.edge_width / pixel_scale);
     layer.thickness[i] *= 1.0f + e.edge_darkening * weight;
     if (weights_out) (*weights_out)[i] = weight;
-  }
+  });
 }
 
 // Optional AOV output: a channel index and the values to copy into it.
@@ -168,25 +166,30 @@ void run_passes(ImageBuffer& film, const MediaFrame& frame, const PaperField& pa
     const int channel = channel_or_fail(film, layer_aov(n, "thickness"));
     layer.thickness.resize(count);
     layer.layer.resize(count);
-    for (int y = 0; y < g.height; ++y)
+    tbb::parallel_for(0, g.height, [&](int y) {
       for (int x = 0; x < g.width; ++x) {
         const size_t i = g.index(x, y);
         const MediaLayer* media = media_layer_at(frame, g.object[i], n);
         layer.layer[i] = media;
         layer.thickness[i] = media ? film.at(x, y, channel) : 0.0f;
       }
+    });
     traced[n] = layer.thickness;
   }
 
   const float scale = frame.pixel_scale;
   for (int n = 0; n < layer_count; ++n) {
     LayerBuffer& layer = layers[n];
+    // Which passes this layer needs, from the paints of the objects that have it.
     bool wobble = false, bleeding = false;
-    for (size_t i = 0; i < count; ++i)
-      if (layer.layer[i]) {
-        wobble = wobble || layer.layer[i]->effects.wobble > 0.0f;
-        bleeding = bleeding || layer.layer[i]->effects.bleeding > 0.0f;
-      }
+    float widest = 0.0f;
+    for (const std::vector<MediaLayer>& paints : frame.object_layers) {
+      if (size_t(n) >= paints.size()) continue;
+      const LayerEffects& e = paints[n].effects;
+      wobble = wobble || e.wobble > 0.0f;
+      bleeding = bleeding || e.bleeding > 0.0f;
+      if (e.edge_darkening > 0.0f) widest = std::max(widest, e.edge_width / scale);
+    }
     if (wobble) wobble_layer(layer, g, scale);
     AovOut bled(film, layer_aov(n, "bleeding"), count);
     if (bleeding) {
@@ -196,13 +199,13 @@ void run_passes(ImageBuffer& film, const MediaFrame& frame, const PaperField& pa
         for (size_t i = 0; i < count; ++i) bled.values[i] = layer.thickness[i] - before[i];
     }
     AovOut edge(film, layer_aov(n, "edge"), count);
-    darken_edges(layer, g, scale, edge.target());
+    darken_edges(layer, g, scale, widest, edge.target());
     AovOut granulation(film, layer_aov(n, "granulation"), count);
     AovOut dry(film, layer_aov(n, "dry_brush"), count);
     AovOut pigment(film, layer_aov(n, "pigment"), count);
-    for (size_t i = 0; i < count; ++i) {
+    tbb::parallel_for(size_t(0), count, [&](size_t i) {
       const MediaLayer* media = layer.layer[i];
-      if (!media) continue;
+      if (!media) return;
       const float h = paper.height_field[i];
       const float factor = granulation_factor(h, media->effects.granulation * media->granulation);
       layer.thickness[i] *= factor;
@@ -212,7 +215,7 @@ void run_passes(ImageBuffer& film, const MediaFrame& frame, const PaperField& pa
         if (dry.target()) dry.values[i] = 1.0f;
       }
       if (pigment.target()) pigment.values[i] = layer.thickness[i];
-    }
+    });
     for (const AovOut* out : {&bled, &edge, &granulation, &dry, &pigment}) out->write(film);
   }
 

@@ -76,16 +76,21 @@ std::shared_ptr<const PaperField> make_paper_field(const PaperDesc& sheet, int w
   // Slopes in grain units, so the relief reads the same at any grain size.
   const double slope_scale = sheet.grain_image.empty() ? sheet.grain_size : 1.0;
   tbb::parallel_for(0, height, [&](int y) {
+    for (int x = 0; x < width; ++x)
+      field->height_field[size_t(y) * width + x] = grain((x + 0.5) * pixel_scale, (y + 0.5) * pixel_scale);
+  });
+  // The relief from the heights of the neighbouring pixels (central differences, one-sided at the border).
+  tbb::parallel_for(0, height, [&](int y) {
     for (int x = 0; x < width; ++x) {
-      const double X = (x + 0.5) * pixel_scale, Y = (y + 0.5) * pixel_scale;
       const size_t i = size_t(y) * width + x;
-      field->height_field[i] = grain(X, Y);
       if (sheet.relief <= 0.0f) {
         field->shade[i] = 1.0f;
         continue;
       }
-      const double dx = (grain(X + 0.5, Y) - grain(X - 0.5, Y)) * slope_scale;
-      const double dy = (grain(X, Y + 0.5) - grain(X, Y - 0.5)) * slope_scale;
+      const int x0 = std::max(0, x - 1), x1 = std::min(width - 1, x + 1);
+      const int y0 = std::max(0, y - 1), y1 = std::min(height - 1, y + 1);
+      const double dx = (field->height_at(x1, y) - field->height_at(x0, y)) / (std::max(1, x1 - x0) * pixel_scale) * slope_scale;
+      const double dy = (field->height_at(x, y1) - field->height_at(x, y0)) / (std::max(1, y1 - y0) * pixel_scale) * slope_scale;
       const double lambert = (-dx * lx - dy * ly + lz) / std::sqrt(dx * dx + dy * dy + 1.0);
       field->shade[i] = std::max(0.0f, float(1.0 + sheet.relief * (lambert / lz - 1.0)));
     }

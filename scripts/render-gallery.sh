@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Renders every scene of the example galleries (examples/watercolor,
-# examples/painterly, examples/basics) to OUTDIR/<gallery>/<name>.png.
+# examples/painterly, examples/basics, examples/assets) to
+# OUTDIR/<gallery>/<name>.png, and the asset gallery's models (docs/assets.md)
+# in each look with default settings at 960x540 to OUTDIR/assets/<model>-<look>.png.
 # Usage: scripts/render-gallery.sh [LIMNER] [OUTDIR] [GALLERY...]
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -8,7 +10,7 @@ limner="${1:-$root/build/limner}"
 out="${2:-$root/out/gallery}"
 shift $(( $# > 2 ? 2 : $# ))
 galleries=("$@")
-[ ${#galleries[@]} -eq 0 ] && galleries=(basics watercolor painterly)
+[ ${#galleries[@]} -eq 0 ] && galleries=(basics watercolor painterly assets)
 for gallery in "${galleries[@]}"; do
   [ -d "$root/examples/$gallery" ] || continue
   mkdir -p "$out/$gallery"
@@ -17,5 +19,16 @@ for gallery in "${galleries[@]}"; do
     echo "gallery: $gallery/$name"
     "$limner" render "$scene" -o "$out/$gallery/$name.png" --progress none --quiet
   done
+  if [ "$gallery" = assets ]; then
+    for model in helmet.gltf scan.ply bracket.obj; do
+      for look in phong watercolor painterly; do
+        # Painterly needs UVs (or a projection) until meshes without them get a default one.
+        if [ "$look" = painterly ] && [ "$model" != helmet.gltf ]; then continue; fi
+        echo "gallery: assets/${model%.*}-$look"
+        "$limner" render "$root/examples/assets/$model" --look "$look" --size 960x540 \
+          -o "$out/assets/${model%.*}-$look.png" --progress none --quiet
+      done
+    done
+  fi
 done
 echo "gallery written to $out"

@@ -28,6 +28,28 @@ const char* light_type_name(LightType type) {
   return "?";
 }
 
+// One line: what the looks paint an object in (docs/assets.md).
+void print_material(std::ostream& out, const Material& material, bool vertex_colors) {
+  const Vec4f& factor = material.base_color_factor;
+  out << "    material '" << material.name << "': base colour " << format_hex_color(factor.head<3>().array());
+  if (factor.w() < 1.0f) out << " alpha " << factor.w();
+  if (material.alpha_mode != AlphaMode::Opaque) {
+    out << ", alpha " << alpha_mode_name(material.alpha_mode);
+    if (material.alpha_mode == AlphaMode::Mask) out << " (cutoff " << material.alpha_cutoff << ")";
+  }
+  if (material.base_color_texture) {
+    const MaterialTexture& texture = *material.base_color_texture;
+    out << ", texture '" << texture.source << "'";
+    if (texture.image)
+      out << " " << texture.image->width() << "x" << texture.image->height() << " (TEXCOORD_" << texture.texcoord
+          << (texture.transform.is_identity() ? "" : ", transformed") << ")";
+    else
+      out << " not used: " << texture.problem;
+  }
+  if (vertex_colors && material.vertex_colors) out << ", vertex colours";
+  out << "\n";
+}
+
 int run_info(const SceneArguments& arguments) {
   const SceneDesc scene = load_scene(arguments);
   std::ostream& out = std::cout;
@@ -69,6 +91,7 @@ int run_info(const SceneArguments& arguments) {
     if (style) out << " (style '" << style->name << "')";
     if (object.subdivision > 0) out << ", subdivision " << object.subdivision;
     out << ", at " << format_vec3(object.transform.block<3, 1>(0, 3)) << "\n";
+    if (object.material) print_material(out, *object.material, object.mesh->colors.size() > 0);
   }
   out << "total: " << total_triangles << " triangles before subdivision\n";
   out << "styles: " << scene.styles.size() << "\n";

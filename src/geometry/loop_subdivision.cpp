@@ -165,15 +165,20 @@ LoopRefinement refine_loop(const TriangleMesh& control, int level, const SourceL
       if (mesh.normals[v].isZero()) mesh.normals[v] = faces_only.normals[v];
   }
 
-  if (control.has_uvs()) {
-    std::vector<Primvar<2>> uvs(control.uvs.size());
-    for (size_t v = 0; v < uvs.size(); ++v)
-      for (int i = 0; i < 2; ++i) uvs[v].value[i] = control.uvs[v][i];
-    const std::vector<Primvar<2>> limit_uvs = refine_to_limit<2>(*result.refiner, uvs, nullptr, nullptr);
-    mesh.uvs.resize(vertex_count);
+  // Texture coordinates and vertex colours refined and taken to the limit as the positions are.
+  auto refine_attribute = [&]<int N, typename Value>(const std::vector<Value>& values, std::vector<Value>& out) {
+    if (values.empty()) return;
+    std::vector<Primvar<N>> primvars(values.size());
+    for (size_t v = 0; v < values.size(); ++v)
+      for (int i = 0; i < N; ++i) primvars[v].value[i] = values[v][i];
+    const std::vector<Primvar<N>> limit = refine_to_limit<N>(*result.refiner, primvars, nullptr, nullptr);
+    out.resize(vertex_count);
     for (int v = 0; v < vertex_count; ++v)
-      mesh.uvs[v] = Vec2f(float(limit_uvs[v].value[0]), float(limit_uvs[v].value[1]));
-  }
+      for (int i = 0; i < N; ++i) out[v][i] = float(limit[v].value[i]);
+  };
+  refine_attribute.template operator()<2>(control.uvs, mesh.uvs);
+  refine_attribute.template operator()<2>(control.uvs1, mesh.uvs1);
+  refine_attribute.template operator()<4>(control.colors, mesh.colors);
   return result;
 }
 

@@ -27,6 +27,14 @@ void validate_mesh(const TriangleMesh& mesh, const SourceLocation& where) {
   if (!mesh.uvs.empty() && mesh.uvs.size() != mesh.positions.size())
     throw_input_error(where, label + " has " + std::to_string(mesh.uvs.size()) + " texture coordinates for " +
                                  std::to_string(mesh.positions.size()) + " vertices");
+  if (!mesh.uvs1.empty() && mesh.uvs1.size() != mesh.positions.size())
+    throw_input_error(where, label + " has " + std::to_string(mesh.uvs1.size()) + " second texture coordinates for " +
+                                 std::to_string(mesh.positions.size()) + " vertices");
+  if (!mesh.colors.empty() && mesh.colors.size() != mesh.positions.size())
+    throw_input_error(where, label + " has " + std::to_string(mesh.colors.size()) + " vertex colours for " +
+                                 std::to_string(mesh.positions.size()) + " vertices");
+  for (const Vec4f& color : mesh.colors)
+    if (!color.allFinite()) throw_input_error(where, label + " has a non-finite vertex colour");
   const int vertex_count = int(mesh.positions.size());
   size_t degenerate = 0;
   for (size_t t = 0; t < mesh.triangles.size(); ++t) {

@@ -17,6 +17,8 @@ struct TriangleMesh {
   std::vector<Vec3i> triangles;  // counter-clockwise seen from outside (right-handed, glTF)
   std::vector<Vec3f> normals;    // per vertex, unit length; empty = compute from faces
   std::vector<Vec2f> uvs;        // per vertex; empty = the mesh has no texture coordinates
+  std::vector<Vec2f> uvs1;       // a second set (glTF TEXCOORD_1) a material may use; usually empty
+  std::vector<Vec4f> colors;     // per vertex linear RGBA (glTF COLOR_0, PLY/OBJ vertex colours); usually empty
 
   size_t vertex_count() const { return positions.size(); }
   size_t triangle_count() const { return triangles.size(); }

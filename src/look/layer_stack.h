@@ -29,10 +29,16 @@ struct LayerStack {
   // Fraction of the point that is painted at all: 0 leaves the canvas bare
   // (A = 0 there), as the painterly look's broken silhouette needs.
   float coverage = 1.0f;
+  // What the unpainted fraction (1 − coverage) shows: false, the bare canvas
+  // (A = 0 there); true, whatever is behind the point: the camera ray goes on
+  // to the next surface (renderer.cpp, shade_along_ray). A material's alpha
+  // makes any look's point see-through this way.
+  bool see_through = false;
 
   void clear() {
     layers.clear();
     coverage = 1.0f;
+    see_through = false;
   }
 };
 

@@ -280,9 +280,18 @@ void PainterlyLook::shade(const ShadingPoint& point, std::span<const LightSample
   }
   auto cued = [&](const Rgb& color) -> Rgb { return cue > 0.0f ? Rgb(color + (p.depth_cue.color - color) * cue) : color; };
 
+  // Cs is the material's base colour unless the style sets base_color; the
+  // colours the style leaves unset follow Cs as they follow base_color.
+  const bool from_material = point.has_material && p.from_material.base;
+  const Rgb base_color = from_material ? point.base_color : p.base_color;
+  const Rgb diffuse_color = from_material && p.from_material.diffuse ? painterly_diffuse_color_of(base_color) : p.diffuse_color;
+  const Rgb shadow_color = from_material && p.from_material.shadow ? painterly_shadow_color_of(base_color) : p.shadow_color;
+
   // Layer 0 (Cs), the underpainting, the outline.
-  stack.layers.push_back(PaintLayer{cued(p.base_color), 1.0f});
-  const Rgb underpainting_color = cued(p.underpainting.color);
+  stack.layers.push_back(PaintLayer{cued(base_color), 1.0f});
+  const Rgb underpainting_color = cued(from_material && p.from_material.underpainting
+                                           ? painterly_underpainting_color_of(base_color)
+                                           : p.underpainting.color);
   stack.layers.push_back(PaintLayer{underpainting_color, p.underpainting.opacity});
   float outline_threshold = p.outline.threshold;
   if (p.outline.noise > 0.0f && p.outline.opacity > 0.0f && std::abs(V_dot_N - outline_threshold) < p.outline.noise)
@@ -375,7 +384,7 @@ void PainterlyLook::shade(const ShadingPoint& point, std::span<const LightSample
     // Stroke colours from the light at the point (with the bumped normal: the lighting is recomputed).
     const Rgb E = illuminance(N_bumped, Ng, lights, p.transmission);
     const bool km = p.compositing == Compositing::KubelkaMunk;
-    const Rgb lit = km ? Rgb::Zero() : tone(p.shadow_color, p.base_color, p.diffuse_color, E);
+    const Rgb lit = km ? Rgb::Zero() : tone(shadow_color, base_color, diffuse_color, E);
     const float light_amount = luminance(E);
     const float color_jitter = p.strokes.jitter.color;
     for (int k = 1; k <= layers; ++k) {
@@ -396,7 +405,7 @@ void PainterlyLook::shade(const ShadingPoint& point, std::span<const LightSample
             // The light's brightness takes a level; its colour (the ratio of channels) is kept.
             const float level = quantized(light_amount, p.strokes.tones, hit.tone_dither);
             const Rgb E_level = light_amount > 0.0f ? Rgb((E * (level / light_amount)).min(1.0f)) : Rgb::Constant(level);
-            stroke_lit = tone(p.shadow_color, p.base_color, p.diffuse_color, E_level);
+            stroke_lit = tone(shadow_color, base_color, diffuse_color, E_level);
           }
           const Rgb jittered = (stroke_lit * jitter_factor(hit.color_jitter, color_jitter)).max(0.0f);
           accumulated = accumulated * (1.0f - alpha) + cued(jittered) * alpha;

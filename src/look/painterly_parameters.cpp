@@ -72,7 +72,7 @@ UvProjectionSpec read_uv(const Parameters& params) {
 
 UnderpaintingParameters read_underpainting(const Parameters& params, const Rgb& base_color) {
   UnderpaintingParameters p;
-  p.color = params.get_color("color", 0.55f * base_color);
+  p.color = params.get_color("color", painterly_underpainting_color_of(base_color));
   p.opacity = params.get_float("opacity", p.opacity, 0.0f, 1.0f);
   p.threshold_degrees = params.get_float("threshold", p.threshold_degrees, 0.0f, 90.0f);
   p.noise_degrees = params.get_float("noise", p.noise_degrees, 0.0f, 90.0f);
@@ -193,13 +193,23 @@ float scene_size(const SceneDesc* scene) {
   return std::isfinite(size) && size > 0.0f ? size : 1.0f;
 }
 
+Rgb painterly_diffuse_color_of(const Rgb& base_color) {
+  return base_color + (Rgb(1.0f, 0.95f, 0.85f) - base_color) * 0.45f;
+}
+
+Rgb painterly_shadow_color_of(const Rgb& base_color) { return base_color * 0.3f + Rgb(0.01f, 0.015f, 0.05f); }
+
+Rgb painterly_underpainting_color_of(const Rgb& base_color) { return 0.55f * base_color; }
+
 PainterlyParameters read_painterly_parameters(const Parameters& params, const SceneDesc* scene) {
   PainterlyParameters p;
   p.where = params.location();
+  p.from_material.base = !params.has("base_color");
+  p.from_material.diffuse = !params.has("diffuse_color");
+  p.from_material.shadow = !params.has("shadow_color");
   p.base_color = params.get_color("base_color", p.base_color);
-  // Defaults that follow the base colour: lit towards a warm white, shadow darker and cooler.
-  p.diffuse_color = params.get_color("diffuse_color", p.base_color + (Rgb(1.0f, 0.95f, 0.85f) - p.base_color) * 0.45f);
-  p.shadow_color = params.get_color("shadow_color", p.base_color * 0.3f + Rgb(0.01f, 0.015f, 0.05f));
+  p.diffuse_color = params.get_color("diffuse_color", painterly_diffuse_color_of(p.base_color));
+  p.shadow_color = params.get_color("shadow_color", painterly_shadow_color_of(p.base_color));
   p.sides = params.get_choice("sides", "double", {"double", "single"}) == "single" ? PaintedSides::Single
                                                                                    : PaintedSides::Double;
   p.transmission = params.get_float("transmission", p.transmission, 0.0f, 100.0f);
@@ -207,9 +217,11 @@ PainterlyParameters read_painterly_parameters(const Parameters& params, const Sc
   p.silhouette_band = params.get_float("silhouette_band", p.silhouette_band, 1e-6f);
 
   if (auto uv = params.optional_child("uv")) p.uv = read_uv(*uv);
-  p.underpainting.color = 0.55f * p.base_color;
-  if (auto underpainting = params.optional_child("underpainting"))
+  p.underpainting.color = painterly_underpainting_color_of(p.base_color);
+  if (auto underpainting = params.optional_child("underpainting")) {
+    p.from_material.underpainting = !underpainting->has("color");
     p.underpainting = read_underpainting(*underpainting, p.base_color);
+  }
   if (auto outline = params.optional_child("outline")) p.outline = read_outline(*outline);
   if (auto strokes = params.optional_child("strokes")) {
     p.strokes = read_strokes(*strokes);

@@ -87,8 +87,21 @@ struct StrokePaints {
   Paint base, diffuse, shadow;
 };
 
+// The colours that follow the base colour when a style does not set them:
+// lit towards a warm white, shadow darker and cooler, underpainting darker.
+Rgb painterly_diffuse_color_of(const Rgb& base_color);
+Rgb painterly_shadow_color_of(const Rgb& base_color);
+Rgb painterly_underpainting_color_of(const Rgb& base_color);
+
+// Which colours a point of an object with a material takes from its base
+// colour (ShadingPoint::base_color): those the style does not set.
+struct ColorsFromMaterial {
+  bool base = true, diffuse = true, shadow = true, underpainting = true;
+};
+
 struct PainterlyParameters {
   Rgb base_color = Rgb(0.45f, 0.2f, 0.09f);
+  ColorsFromMaterial from_material;
   Rgb diffuse_color = Rgb::Ones();  // default: base + 0.45·((1, 0.95, 0.85) − base)
   Rgb shadow_color = Rgb::Zero();   // default: 0.3·base + (0.01, 0.015, 0.05)
   PaintedSides sides = PaintedSides::Double;

@@ -8,6 +8,9 @@ namespace limner {
 
 struct PhongParameters {
   Rgb diffuse_color = Rgb(0.55f, 0.32f, 0.18f);
+  // No `diffuse_color` in the style: an object with a material is shaded in
+  // its base colour (ShadingPoint::base_color), the others in diffuse_color.
+  bool diffuse_from_material = true;
   Rgb specular_color = Rgb(1.0f, 1.0f, 1.0f);
   float k_ambient = 1.0f;   // scales ambient lights
   float k_diffuse = 0.9f;

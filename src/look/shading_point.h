@@ -26,6 +26,12 @@ struct ShadingPoint {
   const TriangleMesh* mesh = nullptr; // the render mesh (after subdivision), object space
   const Mat4f* object_to_world = nullptr;
   uint32_t frame = 0;
+  // The object's material at P (material/material.h), looked up by the
+  // renderer once per point: linear base colour and alpha. Without a material
+  // has_material is false and the looks use their own colours.
+  bool has_material = false;
+  Rgb base_color = Rgb::Ones();
+  float alpha = 1.0f;
 };
 
 struct LightSample {

@@ -9,6 +9,7 @@
 #include "look/object_size.h"
 #include "look/watercolor_lighting.h"
 #include "texture/perlin_noise.h"
+#include "material/material_paint.h"
 
 #include <algorithm>
 #include <cmath>
@@ -51,7 +52,9 @@ std::vector<std::string> WatercolorLook::layer_names() const {
   for (size_t i = 0; i < parameters_.layers.size(); ++i) {
     const WatercolorLayer& layer = parameters_.layers[i];
     const char* kind = layer.kind == LayerKind::Diffuse ? "diffuse" : layer.kind == LayerKind::Unlit ? "unlit" : "brush";
-    names.push_back(std::string(kind) + " wash of " + layer.paint.name);
+    std::string paint = layer.paint.name;
+    if (layer.paint_source != PaintSource::Named) paint = "the material's colour (" + paint + " without one)";
+    names.push_back(std::string(kind) + " wash of " + paint);
   }
   return names;
 }
@@ -179,6 +182,8 @@ void WatercolorLook::shade(const ShadingPoint& point, std::span<const LightSampl
   const float V_dot_N = std::max(0.0f, N.dot(point.V));
   const float lightness = watercolor_lightness(N, lights);
   float highlight = 0.0f, highlight_shininess = -1.0f;
+  Rgb lit_K, lit_S, shadow_K, shadow_S;
+  bool lit_made = false, shadow_made = false;
   for (size_t i = 0; i < layer_count; ++i) {
     const WatercolorLayer& layer = parameters_.layers[i];
     if (layer.lighting == LayerLighting::Diffuse && layer.k_specular > 0.0f && layer.shininess != highlight_shininess) {
@@ -193,8 +198,22 @@ void WatercolorLook::shade(const ShadingPoint& point, std::span<const LightSampl
       thickness *= w * factor[corners[0]] + u * factor[corners[1]] + v * factor[corners[2]];
     }
     PaintLayer paint;
-    paint.K = layer.paint.K;
-    paint.S = layer.paint.S;
+    if (layer.paint_source != PaintSource::Named && point.has_material) {
+      // The material's paint, inverted from the base colour here (closed form, per point).
+      Rgb& K = layer.lighting == LayerLighting::Diffuse ? lit_K : shadow_K;
+      Rgb& S = layer.lighting == LayerLighting::Diffuse ? lit_S : shadow_S;
+      bool& made = layer.lighting == LayerLighting::Diffuse ? lit_made : shadow_made;
+      if (!made) {
+        if (layer.lighting == LayerLighting::Diffuse) lit_paint_of(point.base_color, K, S);
+        else shadow_paint_of(point.base_color, K, S);
+        made = true;
+      }
+      paint.K = K;
+      paint.S = S;
+    } else {
+      paint.K = layer.paint.K;
+      paint.S = layer.paint.S;
+    }
     paint.thickness = thickness;
     result.stack.layers.push_back(paint);
     aov[kCurvatureChannels + 2 * i] = thickness;

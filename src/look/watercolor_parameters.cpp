@@ -106,11 +106,14 @@ WatercolorLayer read_layer(const Parameters& p, int index, const PaintLibrary& p
   const char* default_paint = layer.kind == LayerKind::Diffuse ? kDefaultDiffusePaint
                              : layer.kind == LayerKind::Unlit ? kDefaultUnlitPaint
                                                               : kDefaultBrushPaint;
-  record_parameter(p, "paint", "paint", default_paint);  // read by hand below: the getters never see the default
-  if (p.has("paint")) {
+  record_parameter(p, "paint", "paint", kFromMaterialPaint);  // read by hand below: the getters never see the default
+  const bool from_material = p.has("paint") && p.get_json("paint") == Json(kFromMaterialPaint);
+  if (p.has("paint") && !from_material) {
     layer.paint = paints.resolve(p, "paint");
+    layer.paint_source = PaintSource::Named;
   } else {
     layer.paint = paints.resolve(Json(default_paint), p.location(), default_paint);
+    layer.paint_source = from_material ? PaintSource::FromMaterial : PaintSource::MaterialIfAny;
   }
   layer.texture = read_texture(p, layer.kind, index);
 
@@ -182,8 +185,8 @@ Json default_watercolor_layers_json() {
   const Json unlit_gain = {{"gain", json_number(kDefaultUnlitThicknessGain.gain)},
                            {"bias", json_number(kDefaultUnlitThicknessGain.bias)}};
   return Json::array({
-      {{"kind", "diffuse"}, {"paint", kDefaultDiffusePaint}, {"texture", {{"follow", "max"}}}},
-      {{"kind", "unlit"}, {"paint", kDefaultUnlitPaint}, {"thickness_gain", unlit_gain}, {"texture", {{"follow", "min"}}}},
+      {{"kind", "diffuse"}, {"paint", kFromMaterialPaint}, {"texture", {{"follow", "max"}}}},
+      {{"kind", "unlit"}, {"paint", kFromMaterialPaint}, {"thickness_gain", unlit_gain}, {"texture", {{"follow", "min"}}}},
   });
 }
 

@@ -83,10 +83,23 @@ struct EdgeSoftening {
   bool enabled() const { return amount > 0.0f; }
 };
 
+// Where a layer's paint comes from. The material's paints are those of its
+// base colour (material/material_paint.h): the lit paint for diffuse lighting,
+// the cooler, darker shadow paint for unlit lighting.
+enum class PaintSource {
+  Named,            // `paint` always (a name, K/S or over_white/over_black)
+  FromMaterial,     // "paint": "from_material": the material's, `paint` (the kind's default) without one
+  MaterialIfAny,    // no `paint` key: the same, the default
+};
+
+// The paint value that asks for the material's paint.
+inline constexpr const char* kFromMaterialPaint = "from_material";
+
 struct WatercolorLayer {
   LayerKind kind = LayerKind::Diffuse;
   LayerLighting lighting = LayerLighting::Diffuse;
   Paint paint;
+  PaintSource paint_source = PaintSource::MaterialIfAny;
   LayerTexture texture;
   // diffuse lighting: thickness (1 − (V·R)^n k_specular) k_diffuse [· (L·N) with minimal_mixing]
   float k_diffuse = 0.45f;

@@ -23,6 +23,19 @@ std::string describe_channel(int channel, double R_w, double R_b) {
 
 }  // namespace
 
+bool km_from_appearance(double R_w, double R_b, double& K, double& S) {
+  if (!(R_b > 0.0 && R_b < R_w && R_w < 1.0)) return false;  // written so that NaN fails too
+  const double a = 0.5 * (R_w + (R_b - R_w + 1.0) / R_b);
+  const double b = std::sqrt(a * a - 1.0);
+  const double z = (b * b - (a - R_w) * (a - 1.0)) / (b * (1.0 - R_w));
+  // z > 1 follows from the bounds above; rounding could only break it when
+  // R_b and R_w are all but equal (an opaque layer with K, S → ∞).
+  if (!(b > 0.0 && z > 1.0) || !std::isfinite(z)) return false;
+  S = arccoth(z) / b;
+  K = S * (a - 1.0);
+  return true;
+}
+
 Paint paint_from_appearance(const std::string& name, const Rgb& over_white, const Rgb& over_black,
                             const SourceLocation& where) {
   Paint paint;
@@ -30,25 +43,19 @@ Paint paint_from_appearance(const std::string& name, const Rgb& over_white, cons
   for (int channel = 0; channel < 3; ++channel) {
     const double R_w = over_white[channel];
     const double R_b = over_black[channel];
-    // Written so that NaN fails too.
     if (!(R_b > 0.0 && R_b < R_w && R_w < 1.0)) {
       throw_input_error(where, "paint '" + name +
                                    "': a paint's colour over black must be darker than over white, with "
                                    "0 < over_black < over_white < 1 in every linear channel; " +
                                    describe_channel(channel, R_w, R_b));
     }
-    const double a = 0.5 * (R_w + (R_b - R_w + 1.0) / R_b);
-    const double b = std::sqrt(a * a - 1.0);
-    const double z = (b * b - (a - R_w) * (a - 1.0)) / (b * (1.0 - R_w));
-    // z > 1 follows from the bounds above; rounding could only break it when
-    // R_b and R_w are all but equal (an opaque layer with K, S → ∞).
-    if (!(b > 0.0 && z > 1.0) || !std::isfinite(z)) {
+    double K = 0.0, S = 0.0;
+    if (!km_from_appearance(R_w, R_b, K, S)) {
       throw_input_error(where, "paint '" + name + "': over_white and over_black are too close to tell how "
                                    "opaque the paint is; " + describe_channel(channel, R_w, R_b));
     }
-    const double S = arccoth(z) / b;
     paint.S[channel] = float(S);
-    paint.K[channel] = float(S * (a - 1.0));
+    paint.K[channel] = float(K);
   }
   return paint;
 }

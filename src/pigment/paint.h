@@ -27,4 +27,8 @@ struct Paint {
 Paint paint_from_appearance(const std::string& name, const Rgb& over_white, const Rgb& over_black,
                             const SourceLocation& where);
 
+// The same inversion for one channel, without errors: false when the colours
+// break 0 < R_b < R_w < 1 or are too close to tell the opacity (K, S are then unset).
+bool km_from_appearance(double over_white, double over_black, double& K, double& S);
+
 }  // namespace limner

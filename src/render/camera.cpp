@@ -43,4 +43,9 @@ std::optional<Vec2f> Camera::project(const Vec3f& world_point) const {
   return Vec2f((sx / half_width_ + 1.0f) * 0.5f * float(width_), (1.0f - sy / half_height_) * 0.5f * float(height_));
 }
 
+float Camera::pixel_width_at(float distance) const {
+  const float per_unit = 2.0f * half_height_ / float(height_);
+  return type_ == CameraType::Perspective ? per_unit * distance : per_unit;
+}
+
 }  // namespace limner

@@ -23,6 +23,10 @@ class Camera {
   // Film coordinates where a world point appears; nullopt behind a perspective camera.
   std::optional<Vec2f> project(const Vec3f& world_point) const;
 
+  // Width of one pixel in world units at `distance` from the eye, across the
+  // viewing direction (the pixel-footprint estimate filtered texture lookups use).
+  float pixel_width_at(float distance) const;
+
   Vec3f eye() const { return camera_to_world_.block<3, 1>(0, 3); }
   int width() const { return width_; }
   int height() const { return height_; }

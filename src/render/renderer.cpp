@@ -137,9 +137,20 @@ void check_aov_names(const RenderScene& scene, const std::vector<std::string>& n
 
 namespace {
 
-// Fills `point` from a ray hit; returns the geometric normal turned toward the viewer.
-Vec3f make_shading_point(const RenderScene& scene, const Ray& ray, const RayHit& hit, uint32_t frame,
-                         ShadingPoint& point) {
+// The layer breakdown: `layer` alone, as if painted on bare paper.
+void keep_only_layer(LayerStack& stack, size_t layer) {
+  if (layer >= stack.layers.size()) {
+    stack.layers.clear();
+    return;
+  }
+  if (layer > 0) stack.layers.front() = stack.layers[layer];
+  stack.layers.resize(1);
+}
+
+// Fills `point` from a ray hit, its material's base colour and alpha included;
+// returns the geometric normal turned toward the viewer.
+Vec3f make_shading_point(const RenderScene& scene, const Camera& camera, const Ray& ray, const RayHit& hit,
+                         uint32_t frame, ShadingPoint& point) {
   const RenderObject& object = scene.objects()[hit.instance];
   const TriangleMesh& mesh = *object.prepared.render_mesh;
   const Vec3i& triangle = mesh.triangles[hit.triangle];
@@ -168,7 +179,76 @@ Vec3f make_shading_point(const RenderScene& scene, const Ray& ray, const RayHit&
   point.mesh = &mesh;
   point.object_to_world = &object.object_to_world;
   point.frame = frame;
+  const Material* material = object.prepared.desc ? object.prepared.desc->material.get() : nullptr;
+  point.has_material = material != nullptr;
+  if (material) {
+    // Pixel footprint: one pixel's width at P, stretched by the slant of the
+    // surface (the geometric mean of the footprint ellipse's two axes).
+    const float slant = std::max(std::abs(point.V.dot(point.Ng)), 0.05f);
+    const MaterialLookup lookup{&mesh, hit.triangle, hit.barycentric, &object.object_to_world,
+                                camera.pixel_width_at((point.P - camera.eye()).norm()) / std::sqrt(slant)};
+    const Vec4f base = material_base_color(*material, lookup);
+    point.base_color = base.head<3>().array().max(0.0f);
+    point.alpha = base.w();
+  } else {
+    point.base_color = Rgb::Ones();
+    point.alpha = 1.0f;
+  }
   return point.front_facing ? point.Ng : Vec3f(-point.Ng);
+}
+
+// At most this many surfaces are shaded along one camera ray (see-through layers).
+constexpr int kMaxSurfacesPerRay = 32;
+// Below this the rest of a ray no longer changes a pixel's 8-bit value.
+constexpr float kNegligibleTransmittance = 1e-3f;
+
+// The colour (premultiplied) and coverage one camera ray gathers.
+struct RaySample {
+  Rgb color = Rgb::Zero();
+  float coverage = 0.0f;
+};
+
+// Shades the surfaces along a camera ray front to back. Each covers
+// `coverage` of what reaches it: its look's LayerStack::coverage times its
+// material's alpha. Where it does not cover, the ray goes on behind it when
+// the point is see-through (LayerStack::see_through, or alpha < 1: glTF
+// MASK/BLEND), else that part is the bare canvas and the ray stops. A point
+// of alpha 0 is not shaded at all. `on_surface(point, result, look)` is called
+// for the first surface shaded (the renderer takes its AOVs from it).
+// Returns false when no surface was shaded.
+template <typename FirstSurface>
+bool shade_along_ray(const RenderScene& scene, const Camera& camera, const Ray& ray, const RenderOptions& options,
+                     const Rgb& paper, ShadingPoint& point, ShadeResult& result, std::vector<LightSample>& lights,
+                     const std::vector<int>& aov_size_of_object, uint64_t& shadow_rays, RaySample& sample,
+                     FirstSurface&& on_surface) {
+  sample = RaySample{};
+  float transmittance = 1.0f;
+  float t_near = 0.0f;
+  bool shaded_any = false;
+  const float offset = 1e-6f * scene.scene_scale();
+  for (int surface = 0; surface < kMaxSurfacesPerRay; ++surface) {
+    const RayHit hit = scene.embree().intersect(ray.origin, ray.direction, t_near, std::numeric_limits<float>::infinity());
+    if (!hit.hit) break;
+    t_near = hit.t * (1.0f + 1e-6f) + offset;
+    const Vec3f Ng_facing = make_shading_point(scene, camera, ray, hit, options.frame, point);
+    if (!(point.alpha > 0.0f)) continue;  // a cut-out (MASK) or fully clear texel: nothing there
+    shadow_rays += sample_lights(scene, point.P, Ng_facing, lights);
+    const Look& look = *scene.objects()[hit.instance].look;
+    result.aov.assign(aov_size_of_object[hit.instance], 0.0f);
+    look.shade(point, lights, result);
+    if (options.solo_layer >= 0) keep_only_layer(result.stack, size_t(options.solo_layer));
+    const float coverage = clamp01(result.stack.coverage) * clamp01(point.alpha);
+    const Rgb color = composite(result.stack, paper);
+    sample.color += transmittance * coverage * color;
+    sample.coverage += transmittance * coverage;
+    if (!shaded_any) on_surface(point, result, look, hit);
+    shaded_any = true;
+    const bool see_through = result.stack.see_through || point.alpha < 1.0f;
+    if (!see_through) break;
+    transmittance *= 1.0f - coverage;
+    if (transmittance < kNegligibleTransmittance) break;
+  }
+  return shaded_any;
 }
 
 // Just the geometric normal turned toward the viewer (the baseline needs no more).
@@ -232,16 +312,6 @@ void for_each_tile(const RenderSettings& settings, const RenderOptions& options,
   if (cancelled) throw RenderCancelled();
 }
 
-// The layer breakdown: `layer` alone, as if painted on bare paper.
-void keep_only_layer(LayerStack& stack, size_t layer) {
-  if (layer >= stack.layers.size()) {
-    stack.layers.clear();
-    return;
-  }
-  if (layer > 0) stack.layers.front() = stack.layers[layer];
-  stack.layers.resize(1);
-}
-
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -287,35 +357,31 @@ ImageBuffer render_image(const RenderScene& scene, const RenderOptions& options,
         for (int s = 0; s < settings.spp; ++s) {
           const Vec2f offset = sampler.offset(x, y, s);
           const Ray ray = camera.generate_ray(float(x) + 0.5f + offset.x(), float(y) + 0.5f + offset.y());
-          const RayHit hit = scene.embree().intersect(ray.origin, ray.direction, 0.0f, std::numeric_limits<float>::infinity());
-          if (!hit.hit) continue;
-          const Vec3f Ng_facing = make_shading_point(scene, ray, hit, options.frame, point);
-          tile_shadow_rays += sample_lights(scene, point.P, Ng_facing, lights);
-          const Look& look = *scene.objects()[hit.instance].look;
-          result.aov.assign(aov_size_of_object[hit.instance], 0.0f);
-          look.shade(point, lights, result);
-          if (options.solo_layer >= 0) keep_only_layer(result.stack, size_t(options.solo_layer));
-          const float coverage = clamp01(result.stack.coverage);
-          const Rgb color = composite(result.stack, settings.paper);
-          for (int c = 0; c < 3; ++c) pixel.sums[c] += color[c] * coverage;
-          pixel.sums[3] += coverage;
-          if (pixel.hits == 0) pixel.first_object = float(hit.instance + 1);
-          ++pixel.hits;
-          for (const AovRoute& route : layout.routes) {
-            float* target = &pixel.sums[route.first_channel];
-            if (!route.builtin) {
-              if (route.look != &look) continue;
-              for (int k = 0; k < route.components; ++k) target[k] += result.aov[route.source_offset + k];
-              continue;
-            }
-            switch (route.which) {
-              case BuiltinAov::N: for (int k = 0; k < 3; ++k) target[k] += point.N[k]; break;
-              case BuiltinAov::P: for (int k = 0; k < 3; ++k) target[k] += point.P[k]; break;
-              case BuiltinAov::Z: target[0] += point.distance; break;
-              case BuiltinAov::uv: target[0] += point.uv.x(); target[1] += point.uv.y(); break;
-              case BuiltinAov::objectid: break;
-            }
-          }
+          RaySample sample;
+          const bool shaded = shade_along_ray(
+              scene, camera, ray, options, settings.paper, point, result, lights, aov_size_of_object, tile_shadow_rays,
+              sample, [&](const ShadingPoint& first, const ShadeResult& shaded_result, const Look& look, const RayHit& hit) {
+                if (pixel.hits == 0) pixel.first_object = float(hit.instance + 1);
+                ++pixel.hits;
+                for (const AovRoute& route : layout.routes) {
+                  float* target = &pixel.sums[route.first_channel];
+                  if (!route.builtin) {
+                    if (route.look != &look) continue;
+                    for (int k = 0; k < route.components; ++k) target[k] += shaded_result.aov[route.source_offset + k];
+                    continue;
+                  }
+                  switch (route.which) {
+                    case BuiltinAov::N: for (int k = 0; k < 3; ++k) target[k] += first.N[k]; break;
+                    case BuiltinAov::P: for (int k = 0; k < 3; ++k) target[k] += first.P[k]; break;
+                    case BuiltinAov::Z: target[0] += first.distance; break;
+                    case BuiltinAov::uv: target[0] += first.uv.x(); target[1] += first.uv.y(); break;
+                    case BuiltinAov::objectid: break;
+                  }
+                }
+              });
+          if (!shaded) continue;
+          for (int c = 0; c < 3; ++c) pixel.sums[c] += sample.color[c];
+          pixel.sums[3] += sample.coverage;
         }
         // Colour and coverage average over all samples (filter weights are 1);
         // AOVs average over the samples that hit, so edges keep real values.

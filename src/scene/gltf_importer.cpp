@@ -17,6 +17,7 @@
 #include "core/file_confinement.h"
 #include "core/json_nesting.h"
 #include "core/regular_file.h"
+#include "scene/gltf_materials.h"
 
 #include <tiny_gltf.h>
 
@@ -32,8 +33,6 @@
 namespace limner {
 namespace {
 
-// Images are never decoded: limner takes no colours from glTF materials, and a
-// missing or undecodable texture should not stop a mesh from loading.
 // tinygltf opens a glTF file's buffers and images itself; under a file
 // confinement (the preview server) each must lie inside the scene's folder.
 bool read_confined_file(std::vector<unsigned char>* out, std::string* error, const std::string& path, void* user) {
@@ -43,11 +42,6 @@ bool read_confined_file(std::vector<unsigned char>* out, std::string* error, con
     return false;
   }
   return tinygltf::ReadWholeFile(out, error, path, user);
-}
-
-bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
-                void*) {
-  return true;
 }
 
 // Local matrix of a node: `matrix` (column-major) if given, else T·R·S.
@@ -155,8 +149,9 @@ constexpr size_t kMaxElementsWithoutBuffer = size_t(1) << 24;
 
 class GltfReader {
  public:
-  GltfReader(const std::filesystem::path& file, const tinygltf::Model& model, const SourceLocation& where)
-      : label_(file.string()), model_(model), where_(where) {}
+  GltfReader(const std::filesystem::path& file, const tinygltf::Model& model, const GltfImageBytes& images,
+             const SourceLocation& where)
+      : label_(file.string()), model_(model), where_(where), materials_(model, file.string(), images, where) {}
 
   ImportedScene read() {
     std::vector<int> roots;
@@ -225,6 +220,7 @@ class GltfReader {
       object.mesh = std::move(triangles);
       object.mesh_source = label_ + "#" + mesh_name + "/" + std::to_string(p);
       object.transform = node_to_world.cast<float>();
+      object.material = materials_.get(mesh.primitives[p].material);
       object.where = where_;
       scene_.objects.push_back(std::move(object));
       scene_.object_nodes.push_back(node_index);
@@ -278,6 +274,7 @@ class GltfReader {
       mesh->uvs.resize(vertex_count);
       for (size_t v = 0; v < vertex_count; ++v) mesh->uvs[v] = Vec2f(float(uvs[2 * v]), float(uvs[2 * v + 1]));
     }
+    read_material_attributes(primitive, what, *mesh);
 
     std::vector<uint32_t> indices;
     if (primitive.indices >= 0) {
@@ -305,6 +302,36 @@ class GltfReader {
     else
       for (Vec3f& n : mesh->normals) n.normalize();
     return mesh;
+  }
+
+  // TEXCOORD_1 and COLOR_0 (linear RGB or RGBA), which materials use.
+  void read_material_attributes(const tinygltf::Primitive& primitive, const std::string& what, TriangleMesh& mesh) const {
+    const size_t vertex_count = mesh.positions.size();
+    if (const auto uv = primitive.attributes.find("TEXCOORD_1"); uv != primitive.attributes.end()) {
+      const std::vector<double> uvs = read_accessor(uv->second, {TINYGLTF_TYPE_VEC2}, what + " TEXCOORD_1");
+      if (uvs.size() / 2 != vertex_count)
+        fail(what + " has " + std::to_string(uvs.size() / 2) + " TEXCOORD_1 for " + std::to_string(vertex_count) + " vertices");
+      mesh.uvs1.resize(vertex_count);
+      for (size_t v = 0; v < vertex_count; ++v) mesh.uvs1[v] = Vec2f(float(uvs[2 * v]), float(uvs[2 * v + 1]));
+    }
+    const auto color = primitive.attributes.find("COLOR_0");
+    if (color == primitive.attributes.end()) return;
+    const std::vector<double> values = read_accessor(color->second, {TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4}, what + " COLOR_0");
+    const tinygltf::Accessor& accessor = model_.accessors[color->second];
+    const int components = accessor.type == TINYGLTF_TYPE_VEC4 ? 4 : 3;
+    if (values.size() / components != vertex_count)
+      fail(what + " has " + std::to_string(values.size() / components) + " colours for " + std::to_string(vertex_count) + " vertices");
+    // Integer colours must be normalised (§3.7.2.1); some exporters forget to say so.
+    const bool normalize = !accessor.normalized && accessor.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT;
+    mesh.colors.resize(vertex_count);
+    for (size_t v = 0; v < vertex_count; ++v) {
+      Vec4f c(1.0f, 1.0f, 1.0f, 1.0f);
+      for (int k = 0; k < components; ++k) {
+        const double value = values[v * components + k];
+        c[k] = float(normalize ? normalized_value(value, accessor.componentType) : value);
+      }
+      mesh.colors[v] = c;
+    }
   }
 
   // glTF 2.0 §3.7.2.1: triangle i of a strip is (v_i, v_{i+1+i%2}, v_{i+2-i%2}),
@@ -561,6 +588,7 @@ class GltfReader {
   const tinygltf::Model& model_;
   SourceLocation where_;
   ImportedScene scene_;
+  GltfMaterials materials_;
   std::map<std::pair<int, int>, std::shared_ptr<const TriangleMesh>> meshes_;
   std::vector<bool> on_path_;
   std::vector<int> parents_;
@@ -634,7 +662,10 @@ ImportedScene import_gltf(const std::filesystem::path& file, const SourceLocatio
     refuse("its JSON nests arrays or objects more than " + std::to_string(kMaxGltfNesting) + " deep");
 
   tinygltf::TinyGLTF loader;
-  loader.SetImageLoader(skip_image, nullptr);
+  // Images are kept encoded and only those a material's base colour uses are
+  // decoded (OpenImageIO); one that cannot be read leaves its material untextured.
+  GltfImageBytes images;
+  loader.SetImageLoader(gltf_image_capture, &images);
   if (!confined_folder().empty())
     loader.SetFsCallbacks({&tinygltf::FileExists, &tinygltf::ExpandFilePath, &read_confined_file,
                            &tinygltf::WriteWholeFile, nullptr});
@@ -654,7 +685,7 @@ ImportedScene import_gltf(const std::filesystem::path& file, const SourceLocatio
     if (message.empty()) message = "tinygltf could not parse it";
     refuse(message);
   }
-  return GltfReader(file, model, where).read();
+  return GltfReader(file, model, images, where).read();
 }
 
 }  // namespace limner

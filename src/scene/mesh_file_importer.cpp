@@ -4,7 +4,9 @@
 // ignored (for glTF use import_gltf: Assimp 5.2 gets glTF cameras wrong).
 #include "scene/importer.h"
 
+#include "core/color.h"
 #include "core/file_confinement.h"
+#include "scene/assimp_materials.h"
 
 #include <assimp/DefaultIOSystem.h>
 #include <assimp/Importer.hpp>
@@ -31,7 +33,7 @@ Mat4d to_eigen(const aiMatrix4x4& m) {
 class MeshFileReader {
  public:
   MeshFileReader(const std::filesystem::path& file, const aiScene& scene, const SourceLocation& where)
-      : label_(file.string()), scene_(scene), where_(where), meshes_(scene.mNumMeshes) {}
+      : label_(file.string()), scene_(scene), where_(where), meshes_(scene.mNumMeshes), materials_(scene, file, where) {}
 
   ImportedScene read() {
     if (scene_.mRootNode) visit(*scene_.mRootNode, Mat4d::Identity());
@@ -58,6 +60,7 @@ class MeshFileReader {
       object.mesh = std::move(mesh);
       object.mesh_source = scene_.mNumMeshes > 1 ? label_ + "#" + mesh_name : label_;
       object.transform = node_to_world.cast<float>();
+      object.material = materials_.get(scene_.mMeshes[mesh_index]->mMaterialIndex, object.mesh->colors.size() > 0);
       object.where = where_;
       result_.objects.push_back(std::move(object));
     }
@@ -101,6 +104,14 @@ class MeshFileReader {
         mesh->uvs[v] = Vec2f(uv.x, uv.y);
       }
     }
+    if (source.mColors[0]) {
+      // Vertex colours as the files hold them (PLY's bytes, OBJ's extra columns): sRGB-encoded.
+      mesh->colors.resize(vertex_count);
+      for (unsigned v = 0; v < vertex_count; ++v) {
+        const aiColor4D& c = source.mColors[0][v];
+        mesh->colors[v] = Vec4f(srgb_to_linear(c.r), srgb_to_linear(c.g), srgb_to_linear(c.b), c.a);
+      }
+    }
     mesh->triangles.reserve(source.mNumFaces);
     for (unsigned f = 0; f < source.mNumFaces; ++f) {
       const aiFace& face = source.mFaces[f];
@@ -126,6 +137,7 @@ class MeshFileReader {
   SourceLocation where_;
   ImportedScene result_;
   std::vector<std::optional<std::shared_ptr<const TriangleMesh>>> meshes_;
+  AssimpMaterials materials_;
 };
 
 // Assimp opens side files itself (an OBJ's .mtl, a glTF's buffers); under a

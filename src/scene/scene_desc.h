@@ -8,6 +8,7 @@
 #include "core/math.h"
 #include "core/parameters.h"
 #include "geometry/triangle_mesh.h"
+#include "material/material.h"
 
 #include <cstdint>
 #include <memory>
@@ -97,6 +98,9 @@ struct ObjectDesc {
   Mat4f transform = Mat4f::Identity();  // object to world
   std::string style;                    // key of `styles`; empty = the default look
   int subdivision = 0;                  // Loop subdivision level (0 = as given)
+  // The file's material (glTF, Assimp); null for built-ins and meshes without
+  // one, whose looks then paint their own colours.
+  std::shared_ptr<const Material> material;
   SourceLocation where;
 };
 

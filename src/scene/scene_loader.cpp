@@ -9,6 +9,7 @@
 #include "scene/animation.h"
 #include "scene/builtin_meshes.h"
 #include "scene/importer.h"
+#include "scene/style_assignment.h"
 
 #include <algorithm>
 #include <cmath>
@@ -282,8 +283,9 @@ void read_objects(const Parameters& root, const JsonDocument& document, MeshFile
     const int subdivision = p.get_int("subdivision", 0, 0, 6);
     p.finish();
     auto add = [&](std::shared_ptr<const TriangleMesh> triangles, const std::string& default_name, const Mat4f& local,
-                   const std::string& source) {
+                   const std::string& source, std::shared_ptr<const Material> material) {
       ObjectDesc object;
+      object.material = std::move(material);
       object.name = name.empty() ? default_name : name;
       check_subdivision_budget(triangles->triangles.size(), subdivision, "'" + object.name + "'", p.location("subdivision"));
       object.mesh = std::move(triangles);
@@ -296,7 +298,7 @@ void read_objects(const Parameters& root, const JsonDocument& document, MeshFile
     };
     if (mesh.rfind("builtin:", 0) == 0) {
       const std::string builtin = mesh.substr(8);
-      add(builtin_mesh(builtin, mesh_where), builtin, Mat4f::Identity(), mesh);
+      add(builtin_mesh(builtin, mesh_where), builtin, Mat4f::Identity(), mesh, nullptr);
       continue;
     }
     const fs::path file = document.resolve_file(mesh, mesh_where);
@@ -305,9 +307,70 @@ void read_objects(const Parameters& root, const JsonDocument& document, MeshFile
     for (size_t k = 0; k < imported.objects.size(); ++k) {
       const ObjectDesc& piece = imported.objects[k];
       const std::string piece_name = imported.objects.size() == 1 ? fs::path(mesh).stem().string() : piece.name;
-      add(piece.mesh, piece_name, piece.transform, piece.mesh_source.empty() ? mesh : piece.mesh_source);
+      add(piece.mesh, piece_name, piece.transform, piece.mesh_source.empty() ? mesh : piece.mesh_source, piece.material);
     }
   }
+}
+
+// One entry of `import`: a file path, or {"file", "style", "subdivision",
+// "transform"} whose keys apply to every object of the file (the transform
+// after the file's own node transforms; the file's cameras and lights stay).
+struct ImportEntry {
+  std::string file;
+  std::string style;
+  int subdivision = 0;
+  Mat4f transform = Mat4f::Identity();
+  SourceLocation where;
+};
+
+std::vector<ImportEntry> read_import_entries(const Parameters& root) {
+  std::vector<ImportEntry> entries;
+  if (!root.has("import")) return entries;
+  const Json& value = root.get_json("import");
+  auto read_entry = [&](const Json& element, const JsonPointer& pointer) {
+    ImportEntry entry;
+    entry.where = root.document()->locate(pointer);
+    if (element.is_string()) {
+      entry.file = element.get<std::string>();
+    } else if (element.is_object()) {
+      const Parameters p(root.document(), pointer);
+      entry.file = p.require_string("file");
+      entry.where = p.location("file");
+      entry.style = p.get_string("style", "");
+      entry.subdivision = p.get_int("subdivision", 0, 0, 6);
+      entry.transform = read_transform(p);
+      p.finish();
+    } else {
+      throw_input_error(entry.where, "an import is a file path or {\"file\": path, \"style\", \"subdivision\", \"transform\"}");
+    }
+    entries.push_back(std::move(entry));
+  };
+  const JsonPointer pointer = root.pointer() / "import";
+  if (value.is_array()) {
+    for (size_t i = 0; i < value.size(); ++i) read_entry(value[i], pointer / i);
+  } else if (value.is_string() || value.is_object()) {
+    read_entry(value, pointer);
+  } else {
+    root.fail("import", "import must be a file path, an {\"file\": …} object, or an array of them");
+  }
+  return entries;
+}
+
+// The files `import` names, from the raw document (the animation's range needs them before the scene is read).
+std::vector<std::string> import_files(const Json& root) {
+  std::vector<std::string> files;
+  if (!root.is_object() || !root.contains("import")) return files;
+  auto add = [&](const Json& element) {
+    if (element.is_string()) files.push_back(element.get<std::string>());
+    else if (element.is_object() && element.contains("file") && element["file"].is_string())
+      files.push_back(element["file"].get<std::string>());
+  };
+  const Json& value = root["import"];
+  if (value.is_array())
+    for (const Json& element : value) add(element);
+  else
+    add(value);
+  return files;
 }
 
 void read_styles(const Parameters& root, SceneDesc& scene) {
@@ -391,27 +454,24 @@ SceneDesc load_scene_document(std::shared_ptr<JsonDocument> document, const std:
   scene.source = document->file_label();
   const Parameters root(document, JsonPointer());
   // Optional top-level blocks are known keys even when absent, for "did you mean".
-  for (const char* key : {"render", "camera", "lights", "objects", "styles", "paints", "import", "animation"}) root.accept(key);
+  for (const char* key : {"render", "camera", "lights", "objects", "styles", "paints", "import", "assign", "animation"})
+    root.accept(key);
   read_render_settings(root, scene.render);
 
   // glTF time 0 is frame 1, as Blender exports it.
   MeshFileCache files((at_frame - 1.0) / animation.fps);
   std::vector<CameraDesc> imported_cameras;
-  if (root.has("import")) {
-    const Json& value = root.get_json("import");
-    std::vector<std::string> imports;
-    if (value.is_string()) imports.push_back(value.get<std::string>());
-    else if (value.is_array() && std::all_of(value.begin(), value.end(), [](const Json& v) { return v.is_string(); }))
-      for (const Json& v : value) imports.push_back(v.get<std::string>());
-    else
-      root.fail("import", "import must be a file path or an array of file paths");
-    for (const std::string& path : imports) {
-      const fs::path file = document->resolve_file(path, root.location("import"));
-      const ImportedScene& imported = files.get(file, root.location("import"));
-      scene.objects.insert(scene.objects.end(), imported.objects.begin(), imported.objects.end());
-      imported_cameras.insert(imported_cameras.end(), imported.cameras.begin(), imported.cameras.end());
-      scene.lights.insert(scene.lights.end(), imported.lights.begin(), imported.lights.end());
+  for (const ImportEntry& entry : read_import_entries(root)) {
+    const fs::path file = document->resolve_file(entry.file, entry.where);
+    const ImportedScene& imported = files.get(file, entry.where);
+    for (ObjectDesc object : imported.objects) {
+      object.transform = entry.transform * object.transform;
+      object.style = entry.style;
+      object.subdivision = entry.subdivision;
+      scene.objects.push_back(std::move(object));
     }
+    imported_cameras.insert(imported_cameras.end(), imported.cameras.begin(), imported.cameras.end());
+    scene.lights.insert(scene.lights.end(), imported.lights.begin(), imported.lights.end());
   }
   read_objects(root, *document, files, scene.objects);
   if (scene.objects.empty()) throw_input_error(document->locate(JsonPointer()), "the scene has no objects to render");
@@ -422,16 +482,7 @@ SceneDesc load_scene_document(std::shared_ptr<JsonDocument> document, const std:
   if (scene.lights.empty()) scene.lights = default_lights();
 
   read_styles(root, scene);
-  for (const ObjectDesc& object : scene.objects) {
-    if (!object.style.empty() && !scene.find_style(object.style)) {
-      std::vector<std::string> names;
-      for (const StyleDesc& style : scene.styles) names.push_back(style.name);
-      std::string message = "unknown style '" + object.style + "'";
-      const std::string suggestion = closest_match(object.style, names);
-      if (!suggestion.empty()) message += " — did you mean '" + suggestion + "'?";
-      throw_input_error(object.where, message);
-    }
-  }
+  assign_styles(root, scene, &read_transform);
   scene.paints = root.optional_child("paints");
 
   const bool size_given = root.has("render") && (root.child("render").has("width") || root.child("render").has("height"));
@@ -487,13 +538,7 @@ Animation read_scene_animation(const JsonDocument& base, const std::vector<std::
   const Json& root = document->root();
   if (animation.declared && root["animation"].contains("frames")) return animation;
   // No frame range of its own: that of the longest imported glTF animation.
-  std::vector<std::string> imports;
-  if (root.is_object() && root.contains("import")) {
-    if (root["import"].is_string()) imports.push_back(root["import"].get<std::string>());
-    else if (root["import"].is_array())
-      for (const Json& value : root["import"])
-        if (value.is_string()) imports.push_back(value.get<std::string>());
-  }
+  const std::vector<std::string> imports = import_files(root);
   double duration = 0.0;
   for (const std::string& path : imports) {
     const fs::path file = document->resolve_file(path, document->locate(JsonPointer("/import")));

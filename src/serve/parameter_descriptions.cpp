@@ -110,6 +110,23 @@ std::vector<Row> scene_rows() {
       D("paints.*", "A scene paint: a built-in name, {K, S} or {over_white, over_black}.").type("paint"),
       D("import", "A glTF or mesh file, or an array of them, whose meshes, cameras and lights join the scene.")
           .geometry(),
+      D("import[].file", "The glTF or mesh file of this import entry.").geometry(),
+      D("import[].style", "The style of every object of the file (an assign entry or its own may replace it)."),
+      D("import[].subdivision", "Loop subdivision level of every object of the file.").slider(0, 4, 1).geometry(),
+      D("import[].transform", "Applied to every object of the file after its own node transforms.").type("object"),
+      D("import[].transform.translate", "Translation in world units."),
+      D("import[].transform.rotate", "Rotation in degrees about X, then Y, then Z (Blender's XYZ Euler)."),
+      D("import[].transform.scale", "Scale: one number for all axes or [x, y, z]; not zero.").type("number", "1"),
+      // assign (docs/scene-format.md § Styles for imported objects)
+      D("assign", "Styles, subdivision and transforms for objects chosen by name or material, in order."),
+      D("assign[].objects", "Object names or globs (Helmet*) this entry is for.").type("json"),
+      D("assign[].material", "Material names or globs this entry is for.").type("json"),
+      D("assign[].style", "The style the chosen objects get."),
+      D("assign[].subdivision", "The chosen objects' Loop subdivision level.").slider(0, 4, 1).geometry(),
+      D("assign[].transform", "Applied after the chosen objects' own transforms.").type("object"),
+      D("assign[].transform.translate", "Translation in world units."),
+      D("assign[].transform.rotate", "Rotation in degrees about X, then Y, then Z (Blender's XYZ Euler)."),
+      D("assign[].transform.scale", "Scale: one number for all axes or [x, y, z]; not zero.").type("number", "1"),
       // animation (docs/animation.md)
       D("animation.frames", "The shot's first and last frame, [first, last]; the first is what a still shows.")
           .type("json", "[1, 1]"),
@@ -161,7 +178,7 @@ std::vector<Row> watercolor_rows() {
           .geometry(),
       D(layer + "kind", "diffuse (lit paint, bare in the highlight), unlit (paint where no light arrives) or brush."),
       D(layer + "lighting", "Brush layers: the thickness formula to use, unlit or diffuse."),
-      D(layer + "paint", "The layer's pigment: a built-in or scene paint, {K, S} or {over_white, over_black}.")
+      D(layer + "paint", "The layer's pigment: from_material (the object's colour made into paint), a built-in or scene paint, {K, S} or {over_white, over_black}.")
           .type("paint"),
       D(layer + "k_diffuse", "Diffuse lighting: the thickness scale.").slider(0, 2, 0.01),
       D(layer + "k_specular", "Diffuse lighting: how much of the highlight is left unpainted.").slider(0, 1, 0.01),

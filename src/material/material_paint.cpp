@@ -37,8 +37,36 @@ Rgb shadow_color_of(const Rgb& base_color) {
   return paintable_color(kShadowValue * ((1.0f - kShadowCooling) * c + kShadowCooling * luminance(c) * cool));
 }
 
-void lit_paint_of(const Rgb& base_color, Rgb& K, Rgb& S) { invert(paintable_color(base_color), K, S); }
+namespace {
 
-void shadow_paint_of(const Rgb& base_color, Rgb& K, Rgb& S) { invert(shadow_color_of(base_color), K, S); }
+// The last inversion on this thread: neighbouring samples of a constant
+// colour (or of one texel) ask for the same paint again. A pure function's
+// memo, so the result does not depend on the order of samples.
+struct PaintMemo {
+  Rgb color = Rgb::Constant(-1.0f);
+  Rgb K = Rgb::Zero(), S = Rgb::Zero();
+
+  template <typename Make>
+  void get(const Rgb& base_color, Rgb& K_out, Rgb& S_out, Make&& make) {
+    if (!(color == base_color).all()) {
+      make(base_color, K, S);
+      color = base_color;
+    }
+    K_out = K;
+    S_out = S;
+  }
+};
+
+}  // namespace
+
+void lit_paint_of(const Rgb& base_color, Rgb& K, Rgb& S) {
+  thread_local PaintMemo memo;
+  memo.get(base_color, K, S, [](const Rgb& c, Rgb& k, Rgb& s) { invert(paintable_color(c), k, s); });
+}
+
+void shadow_paint_of(const Rgb& base_color, Rgb& K, Rgb& S) {
+  thread_local PaintMemo memo;
+  memo.get(base_color, K, S, [](const Rgb& c, Rgb& k, Rgb& s) { invert(shadow_color_of(c), k, s); });
+}
 
 }  // namespace limner

@@ -13,8 +13,9 @@
 // kShadowCooling of the way towards a blue grey of C's luminance, times
 // kShadowValue, then inverted as the lit paint is.
 //
-// Both are closed forms, evaluated per shading point (cheaper than a K, S
-// texture per texel: see bench/material_bench.cpp).
+// Both are closed forms, evaluated per shading point (no second pyramid of
+// K, S per texel), with the last result kept per thread for the next point
+// of the same colour; bench/material_bench.cpp measures what they cost.
 #pragma once
 
 #include "core/color.h"

@@ -125,7 +125,7 @@ TEST(ParameterSchema, DemoEntriesArePlacedAndTyped) {
   const Json* paint = entry_at(schema, "/styles/watercolor/layers/1/paint");
   ASSERT_NE(paint, nullptr);
   EXPECT_EQ((*paint)["type"], "paint");
-  EXPECT_EQ((*paint)["default"], kDefaultUnlitPaint);  // an unlit layer's paint, as documented
+  EXPECT_EQ((*paint)["default"], kFromMaterialPaint);  // every layer's paint: the material's, as documented
   EXPECT_EQ((*paint)["value"], "french_ultramarine");
 
   const Json* follow = entry_at(schema, "/styles/watercolor/layers/1/texture/follow");
@@ -442,7 +442,8 @@ TEST(ParameterSchema, WritingTheDefaultsOutChangesNoPixel) {
 TEST(ParameterSchema, ExplicitDefaultLayersRenderTheSame) {
   const auto implicit_layers = document_of(R"({
     "camera": {"position": [0, 0.4, 3.2], "look_at": [0, 0, 0], "fov": 40},
-    "objects": [{"mesh": "builtin:torus", "subdivision": 1, "style": "wc"}],
+    "objects": [{"mesh": "builtin:torus", "subdivision": 1, "style": "wc"},
+                {"mesh": "builtin:sphere", "style": "shiny", "transform": {"translate": [1.6, 0, 0], "scale": 0.3}}],
     "styles": {"wc": {"look": "watercolor"}, "shiny": {"look": "phong"}}})");
   const auto explicit_layers = make_watercolor_layers_explicit(*implicit_layers);
   EXPECT_FALSE(implicit_layers->root()["styles"]["wc"].contains("layers"));  // the original is not changed

@@ -2,9 +2,8 @@
 #include "material/texture_image.h"
 
 #include "core/color.h"
+#include "io/image_reader.h"
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
 
 #include <array>
 #include <cmath>
@@ -33,75 +32,37 @@ int wrap_coordinate(int x, int size, TextureWrap wrap) {
   }
 }
 
-// An encoded image's format from its first bytes, as a file name OpenImageIO picks its reader by.
-std::string name_for_bytes(std::span<const unsigned char> bytes) {
-  auto starts = [&](std::initializer_list<unsigned char> magic) {
-    if (bytes.size() < magic.size()) return false;
-    size_t i = 0;
-    for (unsigned char m : magic)
-      if (bytes[i++] != m) return false;
-    return true;
-  };
-  if (starts({0x89, 'P', 'N', 'G'})) return "image.png";
-  if (starts({0xFF, 0xD8, 0xFF})) return "image.jpg";
-  if (starts({'R', 'I', 'F', 'F'})) return "image.webp";
-  if (starts({'B', 'M'})) return "image.bmp";
-  if (starts({'G', 'I', 'F'})) return "image.gif";
-  if (starts({'I', 'I', 42, 0}) || starts({'M', 'M', 0, 42})) return "image.tif";
-  if (starts({0x76, 0x2f, 0x31, 0x01})) return "image.exr";
-  return "image.png";
-}
-
-std::shared_ptr<const TextureImage> decode(OIIO::ImageInput* input, const std::string& source,
-                                           const SourceLocation& where) {
-  if (!input) {
-    std::string message = OIIO::geterror();
-    if (message.empty()) message = "not an image OpenImageIO reads";
-    throw_input_error(where, "cannot decode texture '" + source + "': " + message);
-  }
-  const OIIO::ImageSpec& spec = input->spec();
-  const int width = spec.width, height = spec.height, channels = spec.nchannels;
+// Linear RGBA texels of a decoded image: integer (sRGB-encoded) colour
+// channels through srgb_to_linear (a table for 8-bit values), alpha kept.
+std::shared_ptr<const TextureImage> texture_from(const DecodedImage& image, const std::string& source,
+                                                 const SourceLocation& where) {
+  const int width = image.width, height = image.height, channels = image.channels;
   if (width <= 0 || height <= 0 || channels <= 0 || width > kMaxTextureSide || height > kMaxTextureSide)
     throw_input_error(where, "texture '" + source + "' has an unusable size " + std::to_string(width) + "x" +
                                  std::to_string(height) + " (at most " + std::to_string(kMaxTextureSide) + " a side)");
-  const bool is_float = spec.format.basetype == OIIO::TypeDesc::FLOAT || spec.format.basetype == OIIO::TypeDesc::HALF ||
-                        spec.format.basetype == OIIO::TypeDesc::DOUBLE;
-  const size_t count = size_t(width) * size_t(height);
-  std::vector<float> values(count * size_t(channels));
-  if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, values.data())) {
-    std::string message = input->geterror();
-    throw_input_error(where, "cannot decode texture '" + source + "': " + (message.empty() ? "read failed" : message));
-  }
-  // sRGB → linear through a table for the 8-bit values most textures hold (exact for them).
   std::array<float, 256> table;
   for (int i = 0; i < 256; ++i) table[i] = srgb_to_linear(float(i) / 255.0f);
   auto to_linear = [&](float encoded) {
-    if (is_float) return encoded;
+    if (!image.srgb_encoded) return encoded;
     const float scaled = encoded * 255.0f;
     const float rounded = std::round(scaled);
     if (std::abs(scaled - rounded) < 1e-3f && rounded >= 0.0f && rounded <= 255.0f) return table[int(rounded)];
     return srgb_to_linear(clamp01(encoded));
   };
+  // OpenEXR may list more channels: R, G, B, A (or Y, A) come first when present.
+  const int alpha = image.channel_index("A");
+  const size_t count = size_t(width) * size_t(height);
   std::vector<Vec4f> rgba(count);
   for (size_t i = 0; i < count; ++i) {
-    const float* p = &values[i * size_t(channels)];
-    Vec4f& out = rgba[i];
-    if (channels >= 3) {
-      out = Vec4f(to_linear(p[0]), to_linear(p[1]), to_linear(p[2]), channels >= 4 ? p[3] : 1.0f);
-    } else {
+    const float* p = &image.pixels[i * size_t(channels)];
+    const float a = alpha >= 0 ? p[alpha] : 1.0f;
+    if (channels >= 3 && alpha != 1) rgba[i] = Vec4f(to_linear(p[0]), to_linear(p[1]), to_linear(p[2]), a);
+    else {
       const float grey = to_linear(p[0]);
-      out = Vec4f(grey, grey, grey, channels == 2 ? p[1] : 1.0f);
+      rgba[i] = Vec4f(grey, grey, grey, a);
     }
   }
-  input->close();
   return std::make_shared<const TextureImage>(source, width, height, std::move(rgba));
-}
-
-// Straight (unassociated) alpha: glTF and PNG colours are not premultiplied.
-OIIO::ImageSpec straight_alpha_config() {
-  OIIO::ImageSpec config;
-  config.attribute("oiio:UnassociatedAlpha", 1);
-  return config;
 }
 
 }  // namespace
@@ -173,22 +134,11 @@ Vec4f TextureImage::sample(const Vec2f& uv_in, float width_uv, TextureWrap wrap_
 std::shared_ptr<const TextureImage> decode_texture_image(std::span<const unsigned char> bytes, const std::string& source,
                                                          const SourceLocation& where) {
   if (bytes.empty()) throw_input_error(where, "cannot decode texture '" + source + "': it is empty");
-  OIIO::Filesystem::IOMemReader reader(bytes.data(), bytes.size());
-  OIIO::ImageSpec config = straight_alpha_config();
-  // OpenImageIO 2.4 ignores open()'s proxy argument when a config is given; the config must carry it.
-  OIIO::Filesystem::IOProxy* proxy = &reader;
-  config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
-  auto input = OIIO::ImageInput::open(name_for_bytes(bytes), &config, &reader);
-  return decode(input.get(), source, where);
+  return texture_from(decode_image(bytes, "texture '" + source + "'", where), source, where);
 }
 
 std::shared_ptr<const TextureImage> read_texture_image(const std::filesystem::path& file, const SourceLocation& where) {
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(file, error))
-    throw_input_error(where, "cannot read texture '" + file.string() + "': no such file");
-  const OIIO::ImageSpec config = straight_alpha_config();
-  auto input = OIIO::ImageInput::open(file.string(), &config);
-  return decode(input.get(), file.string(), where);
+  return texture_from(read_image_file(file, where, "texture"), file.string(), where);
 }
 
 }  // namespace limner

@@ -52,11 +52,11 @@ class TextureImage {
   bool has_alpha_ = false;
 };
 
-// Decodes an encoded image (PNG, JPEG, … anything OpenImageIO reads) held in
-// memory, e.g. a glTF image from a buffer view, a data URI or a file tinygltf
-// read. `source` names it in errors and in `limner info`. Colour channels of
-// integer images are taken as sRGB (glTF 2.0 §3.9.2: baseColorTexture is
-// sRGB); float images (EXR, HDR) as linear. Grey images give grey RGB, two
+// Decodes an encoded image (PNG, JPEG, TIFF, OpenEXR, through io/image_reader.h)
+// held in memory, e.g. a glTF image from a buffer view, a data URI or a file
+// tinygltf read. `source` names it in errors and in `limner info`. Colour
+// channels of integer images are taken as sRGB (glTF 2.0 §3.9.2:
+// baseColorTexture is sRGB); float images (EXR, float TIFF) as linear. Grey images give grey RGB, two
 // channels grey and alpha. Throws a BadInput Error at `where` when it cannot be decoded.
 std::shared_ptr<const TextureImage> decode_texture_image(std::span<const unsigned char> bytes, const std::string& source,
                                                          const SourceLocation& where);

@@ -663,7 +663,7 @@ ImportedScene import_gltf(const std::filesystem::path& file, const SourceLocatio
 
   tinygltf::TinyGLTF loader;
   // Images are kept encoded and only those a material's base colour uses are
-  // decoded (OpenImageIO); one that cannot be read leaves its material untextured.
+  // decoded (io/image_reader.h); one that cannot be read leaves its material untextured.
   GltfImageBytes images;
   loader.SetImageLoader(gltf_image_capture, &images);
   if (!confined_folder().empty())

@@ -4,7 +4,9 @@
 
 #include "support/gltf_builder.h"
 
-#include <OpenImageIO/imageio.h>
+#include "support/image_files.h"
+
+#include <array>
 
 #include <filesystem>
 #include <string>
@@ -18,15 +20,10 @@ inline std::filesystem::path material_test_dir(const std::string& name) {
   return dir;
 }
 
-// `pixels`: width × height × channels bytes, rows top first.
+// `pixels`: width × height × channels bytes, rows top first (libpng, not limner's io/).
 inline void write_png(const std::filesystem::path& file, int width, int height, int channels,
                       const std::vector<unsigned char>& pixels) {
-  auto out = OIIO::ImageOutput::create(file.string());
-  OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
-  if (channels == 4) spec.attribute("oiio:UnassociatedAlpha", 1);
-  out->open(file.string(), spec);
-  out->write_image(OIIO::TypeDesc::UINT8, pixels.data());
-  out->close();
+  write_png_file(file, width, height, channels, pixels);
 }
 
 // A checkerboard of `cells` × `cells` squares of `a` and `b` (sRGB bytes), `cell` pixels each; (0, 0) is `a`.

@@ -103,7 +103,7 @@ int run_info(const SceneArguments& arguments) {
 
 std::function<int()> add_info_command(CLI::App& app) {
   auto arguments = std::make_shared<SceneArguments>();
-  CLI::App* command = app.add_subcommand("info", "Print what a scene loads: objects with triangle counts, camera, lights, styles.");
+  CLI::App* command = app.add_subcommand("info", "Print what a scene loads: objects with triangle counts and materials, camera, lights, styles.");
   add_scene_arguments(*command, *arguments);
   command->footer("Examples:\n  limner info scene.json\n  limner info model.gltf\n  limner info   (the built-in demo)");
   return [arguments] { return run_info(*arguments); };

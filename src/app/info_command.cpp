@@ -2,10 +2,14 @@
 #include "app/scene_arguments.h"
 
 #include "core/color.h"
+#include "scene/scene_loader.h"
+
+#include <cmath>
 
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <set>
 #include <sstream>
 
 namespace limner::app {
@@ -30,6 +34,8 @@ const char* light_type_name(LightType type) {
 
 int run_info(const SceneArguments& arguments) {
   const SceneDesc scene = load_scene(arguments);
+  std::set<std::string> warned;
+  print_scene_warnings(scene, warned);
   std::ostream& out = std::cout;
   const RenderSettings& render = scene.render;
   out << "scene: " << scene.source << "\n";
@@ -46,7 +52,28 @@ int run_info(const SceneArguments& arguments) {
   if (camera.aspect_ratio) out << ", aspect " << *camera.aspect_ratio;
   const Mat4f to_world = camera.to_world();
   out << ", position " << format_vec3(to_world.block<3, 1>(0, 3)) << ", looking "
-      << format_vec3(-to_world.block<3, 1>(0, 2)) << "\n";
+      << format_vec3(-to_world.block<3, 1>(0, 2)) << " (" << (scene.camera_source.empty() ? "scene" : scene.camera_source)
+      << ")\n";
+  if (!scene.file_cameras.empty()) {
+    out << "file cameras: " << scene.file_cameras.size() << " (--camera NAME|INDEX|auto)\n";
+    for (size_t c = 0; c < scene.file_cameras.size(); ++c) {
+      const CameraDesc& file_camera = scene.file_cameras[c];
+      out << "  " << c << " '" << file_camera.name << "': "
+          << (file_camera.type == CameraType::Perspective ? "perspective" : "orthographic") << ", position "
+          << format_vec3(file_camera.to_world().block<3, 1>(0, 3)) << "\n";
+    }
+  }
+  if (!scene.clips.empty()) {
+    const Animation animation = read_scene_animation(*scene.document);
+    out << "animations: " << scene.clips.size() << " at " << animation.fps << " fps (--animation NAME|INDEX|all)\n";
+    for (const ClipInfo& clip : scene.clips) {
+      std::ostringstream span;
+      span << std::setprecision(4) << clip.start << "-" << clip.end << " s";
+      out << "  " << clip.index << " '" << clip.name << "': " << span.str() << " (" << clip.end - clip.start
+          << " s), frames " << std::lround(clip.start * animation.fps) << "-" << std::lround(clip.end * animation.fps)
+          << (clip.playing ? ", playing" : "") << "\n";
+    }
+  }
   out << "lights: " << scene.lights.size() << "\n";
   for (const LightDesc& light : scene.lights) {
     out << "  " << light_type_name(light.type);
@@ -68,6 +95,9 @@ int run_info(const SceneArguments& arguments) {
         << (object.mesh->has_uvs() ? ", uv" : "") << ", look " << (style ? style->look : std::string("phong"));
     if (style) out << " (style '" << style->name << "')";
     if (object.subdivision > 0) out << ", subdivision " << object.subdivision;
+    if (object.skin_joints > 0) out << ", skin of " << object.skin_joints << (object.skin_joints == 1 ? " joint" : " joints");
+    if (object.morph_targets > 0)
+      out << ", " << object.morph_targets << (object.morph_targets == 1 ? " morph target" : " morph targets");
     out << ", at " << format_vec3(object.transform.block<3, 1>(0, 3)) << "\n";
   }
   out << "total: " << total_triangles << " triangles before subdivision\n";
@@ -80,7 +110,7 @@ int run_info(const SceneArguments& arguments) {
 
 std::function<int()> add_info_command(CLI::App& app) {
   auto arguments = std::make_shared<SceneArguments>();
-  CLI::App* command = app.add_subcommand("info", "Print what a scene loads: objects with triangle counts, camera, lights, styles.");
+  CLI::App* command = app.add_subcommand("info", "Print what a scene loads: objects with triangle counts, skins and morph targets, the camera\nand the files' cameras, animations (clips, durations, frame ranges), lights, styles.");
   add_scene_arguments(*command, *arguments);
   command->footer("Examples:\n  limner info scene.json\n  limner info model.gltf\n  limner info   (the built-in demo)");
   return [arguments] { return run_info(*arguments); };

@@ -57,6 +57,8 @@ std::vector<std::string> option_overrides(const RenderArguments& arguments) {
 
 std::vector<std::string> forwarded_image_options(const RenderArguments& arguments) {
   std::vector<std::string> words;
+  if (!arguments.scene.camera.empty()) words.insert(words.end(), {"--camera", arguments.scene.camera});
+  if (!arguments.scene.animation.empty()) words.insert(words.end(), {"--animation", arguments.scene.animation});
   for (const std::string& assignment : arguments.scene.sets) words.insert(words.end(), {"--set", assignment});
   if (!arguments.size.empty()) words.insert(words.end(), {"--size", arguments.size});
   if (arguments.spp) words.insert(words.end(), {"--spp", std::to_string(*arguments.spp)});

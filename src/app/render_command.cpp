@@ -153,7 +153,7 @@ int run_render(const RenderArguments& arguments) {
   catch_interrupts();
   const auto job_start = std::chrono::steady_clock::now();
   const std::vector<std::string> extra = option_overrides(arguments);
-  std::vector<std::string> overrides = arguments.scene.sets;
+  std::vector<std::string> overrides = scene_overrides(arguments.scene);
   overrides.insert(overrides.end(), extra.begin(), extra.end());
 
   const ProgressMode requested = parse_progress_mode(arguments.progress, SourceLocation{"--progress " + arguments.progress});
@@ -192,6 +192,10 @@ int run_render(const RenderArguments& arguments) {
   } else {
     frames.push_back(animation.first_frame);
   }
+  // The automatic camera is fitted once over the whole shot (every frame of
+  // --frames, before a farm task takes its chunk), so it does not zoom as the
+  // objects move and every task of a farm job frames alike.
+  const std::optional<CameraDesc> shot_camera = fit_shot_camera(*base, overrides, frames);
   SourceLocation index_where{"--index"};
   const std::optional<long long> index = arguments.chunk ? chunk_index(arguments, index_where) : arguments.index;
   if (arguments.chunk || arguments.index) {
@@ -234,14 +238,19 @@ int run_render(const RenderArguments& arguments) {
   scene_options.look_override = arguments.look;
 
   bool aovs_checked = false;
+  std::set<std::string> warned;  // warning kinds printed
   Rgb video_background = Rgb(1.0f, 1.0f, 1.0f);  // the first frame's, for padding an odd size
   for (const size_t position : to_render) {
     if (interrupt_signal()) break;
     const int frame = frames[position];
     const fs::path path = frame_path(position);
     auto start = std::chrono::steady_clock::now();
-    const SceneDesc scene = load_scene_document(std::make_shared<JsonDocument>(*base), overrides, double(frame));
+    SceneLoadOptions load_options;
+    load_options.frame = double(frame);
+    load_options.shot_camera = shot_camera;
+    const SceneDesc scene = load_scene_document(std::make_shared<JsonDocument>(*base), overrides, load_options);
     stats.load += seconds_since(start);
+    if (!arguments.quiet) print_scene_warnings(scene, warned);
     stats.count_meshes(scene);
 
     start = std::chrono::steady_clock::now();

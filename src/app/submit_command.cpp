@@ -73,7 +73,7 @@ int run_submit_slurm(const SubmitArguments& arguments) {
   check_look_name(render.look);
 
   // The first frame's scene is loaded here, so its errors stop the submission.
-  std::vector<std::string> overrides = render.scene.sets;
+  std::vector<std::string> overrides = scene_overrides(render.scene);
   const std::vector<std::string> extra = option_overrides(render);
   overrides.insert(overrides.end(), extra.begin(), extra.end());
   const std::shared_ptr<JsonDocument> base =

@@ -40,6 +40,12 @@ struct PreparedObject {
   int index = 0;
   const ObjectDesc* desc = nullptr;
   std::shared_ptr<const TriangleMesh> render_mesh;
+  // For a deforming object (ObjectDesc::rest_mesh), its rest mesh subdivided
+  // alike: the same triangles and vertex order as render_mesh, where the
+  // looks' object-space paint is laid. Null for a rigid object.
+  std::shared_ptr<const TriangleMesh> rest_render_mesh;
+  // The mesh the paint is laid on: the rest mesh of a deforming object, else the traced one.
+  const TriangleMesh& paint_mesh() const { return rest_render_mesh ? *rest_render_mesh : *render_mesh; }
 };
 
 class Look {

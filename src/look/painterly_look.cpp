@@ -202,7 +202,8 @@ void PainterlyLook::prepare(const PreparedObject& object) {
                       "\"cylindrical\" or \"spherical\"");
   }
   PreparedSurface surface;
-  surface.projection = UvProjection(parameters_.uv, *object.render_mesh);
+  // Fitted to the rest mesh of a deforming object, so the strokes stick to its surface.
+  surface.projection = UvProjection(parameters_.uv, object.paint_mesh());
   surface.size = object_size(object);
   const std::lock_guard<std::mutex> lock(prepare_mutex_);
   surfaces_[object.index] = std::move(surface);
@@ -227,13 +228,13 @@ void PainterlyLook::shade(const ShadingPoint& point, std::span<const LightSample
   const PreparedSurface& surface = surface_for(point.object_index);
   const UvProjection& projection = surface.projection;
   // Noise is sampled in units of the object's size, so its scales mean the same on an apple and a hill.
-  const Vec3f noise_point = point.P_object / surface.size;
-  Vec3f side_normal = point.N_object;
+  const Vec3f noise_point = point.P_paint() / surface.size;
+  Vec3f side_normal = point.N_paint();
   if (projection.spec().kind == UvProjectionKind::Box)
     side_normal += kBoxSeamJitter * Vec3f(2.0f * box_seam_noise_.evaluate(noise_point) - 1.0f,
                                           2.0f * box_seam_noise_.evaluate(noise_point + Vec3f(17.3f, 0, 0)) - 1.0f,
                                           2.0f * box_seam_noise_.evaluate(noise_point + Vec3f(0, 31.7f, 0)) - 1.0f);
-  const Vec2f uv = projection.project(point.P_object, point.uv, side_normal);
+  const Vec2f uv = projection.project(point.P_paint(), point.uv, side_normal);
   if (aov) {
     aov[0] = uv.x();
     aov[1] = uv.y();

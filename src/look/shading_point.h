@@ -17,6 +17,14 @@ struct ShadingPoint {
   Vec3f V = Vec3f::UnitZ();        // unit direction from P toward the eye
   Vec3f P_object = Vec3f::Zero();  // object-space position (textures stick to the surface)
   Vec3f N_object = Vec3f::UnitY(); // object-space shading normal
+  // For a skinned or morphing object (deformed = true): the same surface
+  // point and its normal before deformation, on the rest mesh.
+  bool deformed = false;
+  Vec3f P_rest = Vec3f::Zero();
+  Vec3f N_rest = Vec3f::UnitY();
+  // Where object-space paint is laid, so that it sticks to a deforming surface.
+  const Vec3f& P_paint() const { return deformed ? P_rest : P_object; }
+  const Vec3f& N_paint() const { return deformed ? N_rest : N_object; }
   Vec2f uv = Vec2f::Zero();        // the mesh's texture coordinates (zero if it has none)
   bool front_facing = true;        // V·Ng > 0
   float distance = 0.0f;           // from the eye to P

@@ -247,10 +247,13 @@ std::shared_ptr<const PreparedSurface> prepare_object_surface(const PreparedObje
     if (!object.render_mesh) throw_render_error("watercolor: an object has no mesh to prepare");
     return prepare_surface(*object.render_mesh, 0, orientation, where);
   }
-  std::shared_ptr<const PreparedSurface> surface =
-      prepare_surface(*object.desc->mesh, object.desc->subdivision, orientation, where);
-  if (object.render_mesh && !surface->corresponds_to(*object.render_mesh))
-    surface = prepare_surface(*object.render_mesh, 0, orientation, where);
+  // A deforming object is prepared once, on its rest mesh (the paint lives in
+  // object space on the surface, Lum & Ma 2001 §4), and shaded on whichever
+  // shape this frame gives it: same triangles, same vertex order.
+  const TriangleMesh& control = object.desc->rest_mesh ? *object.desc->rest_mesh : *object.desc->mesh;
+  std::shared_ptr<const PreparedSurface> surface = prepare_surface(control, object.desc->subdivision, orientation, where);
+  if (object.render_mesh && !surface->corresponds_to(object.paint_mesh()))
+    surface = prepare_surface(object.paint_mesh(), 0, orientation, where);
   return surface;
 }
 

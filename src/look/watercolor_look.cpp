@@ -160,7 +160,7 @@ void WatercolorLook::shade(const ShadingPoint& point, std::span<const LightSampl
   for (int which = 0; which < 2; ++which) {
     const std::vector<Vec3f>& d = surface.direction(which == 0 ? PrincipalDirection::Max : PrincipalDirection::Min);
     Vec3f direction = w * d[corners[0]] + u * d[corners[1]] + v * d[corners[2]];
-    direction -= direction.dot(point.N_object) * point.N_object;
+    direction -= direction.dot(point.N_paint()) * point.N_paint();
     if (point.object_to_world) direction = point.object_to_world->topLeftCorner<3, 3>() * direction;
     const float length = direction.norm();
     if (length > 1e-12f) direction /= length;

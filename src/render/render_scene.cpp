@@ -72,12 +72,16 @@ RenderScene::RenderScene(const SceneDesc& scene, const RenderSceneOptions& optio
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const ObjectDesc& object = scene.objects[i];
     render_meshes[{object.mesh.get(), object.subdivision}] = nullptr;
+    if (object.rest_mesh) render_meshes[{object.rest_mesh.get(), object.subdivision}] = nullptr;
   }
   std::vector<std::pair<const TriangleMesh*, int>> keys;
   for (auto& entry : render_meshes) keys.push_back(entry.first);
   std::vector<std::shared_ptr<const TriangleMesh>> made(keys.size());
   std::map<const TriangleMesh*, std::shared_ptr<const TriangleMesh>> originals;
-  for (const ObjectDesc& object : scene.objects) originals[object.mesh.get()] = object.mesh;
+  for (const ObjectDesc& object : scene.objects) {
+    originals[object.mesh.get()] = object.mesh;
+    if (object.rest_mesh) originals[object.rest_mesh.get()] = object.rest_mesh;
+  }
   tbb::parallel_for(size_t(0), keys.size(), [&](size_t k) {
     const auto& [mesh, level] = keys[k];
     // Cached process-wide: the next frame of an animation reuses the subdivision.
@@ -92,6 +96,11 @@ RenderScene::RenderScene(const SceneDesc& scene, const RenderSceneOptions& optio
   for (RenderObject& target : objects_) {
     const ObjectDesc& object = *target.prepared.desc;
     target.prepared.render_mesh = render_meshes[{object.mesh.get(), object.subdivision}];
+    if (object.rest_mesh) {
+      target.prepared.rest_render_mesh = render_meshes[{object.rest_mesh.get(), object.subdivision}];
+      if (target.prepared.rest_render_mesh->triangles != target.prepared.render_mesh->triangles)
+        throw_render_error("object '" + object.name + "': its deformed mesh does not match its rest mesh");
+    }
     const TriangleMesh* mesh = target.prepared.render_mesh.get();
     auto id = mesh_ids.find(mesh);
     // Built once per process: an unchanged mesh is not built again for the next frame or edit.

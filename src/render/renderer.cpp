@@ -154,6 +154,18 @@ Vec3f make_shading_point(const RenderScene& scene, const Ray& ray, const RayHit&
                        : Ng_object;
   if (!(N_object.squaredNorm() > 0.0f)) N_object = Ng_object;
   point.N_object = N_object.normalized();
+  if (object.prepared.rest_render_mesh) {
+    const TriangleMesh& rest = *object.prepared.rest_render_mesh;
+    point.P_rest = w * rest.positions[triangle[0]] + u * rest.positions[triangle[1]] + v * rest.positions[triangle[2]];
+    const Vec3f N_rest = rest.has_normals() ? Vec3f(w * rest.normals[triangle[0]] + u * rest.normals[triangle[1]] +
+                                                    v * rest.normals[triangle[2]])
+                                            : Vec3f((rest.positions[triangle[1]] - rest.positions[triangle[0]])
+                                                        .cross(rest.positions[triangle[2]] - rest.positions[triangle[0]]));
+    point.N_rest = N_rest.squaredNorm() > 0.0f ? Vec3f(N_rest.normalized()) : point.N_object;
+    point.deformed = true;
+  } else {
+    point.deformed = false;
+  }
   point.uv = mesh.has_uvs() ? Vec2f(w * mesh.uvs[triangle[0]] + u * mesh.uvs[triangle[1]] + v * mesh.uvs[triangle[2]])
                             : Vec2f::Zero();
   point.P = ray.origin + hit.t * ray.direction;

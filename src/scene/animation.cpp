@@ -63,6 +63,22 @@ Animation read_animation(const std::shared_ptr<JsonDocument>& document) {
   animation.fps = block.get_number("fps", animation.fps, 1e-3, 1e4);
   const std::string pattern = block.get_choice("sample_pattern", "fixed", {"fixed", "per_frame"});
   animation.sample_pattern = pattern == "per_frame" ? SamplePattern::PerFrame : SamplePattern::Fixed;
+  block.accept("clip");
+  if (block.has("clip")) {
+    const Json& clip = block.get_json("clip");
+    animation.clip.where = block.location("clip");
+    if (clip.is_number_integer() && clip.get<long long>() >= 0 && clip.get<long long>() < 1000000) {
+      animation.clip.kind = ClipChoice::Kind::Index;
+      animation.clip.index = clip.get<int>();
+    } else if (clip.is_string() && clip.get<std::string>() == "all") {
+      animation.clip.kind = ClipChoice::Kind::All;
+    } else if (clip.is_string() && !clip.get<std::string>().empty()) {
+      animation.clip.kind = ClipChoice::Kind::Name;
+      animation.clip.name = clip.get<std::string>();
+    } else {
+      block.fail("clip", "clip must be the name of an imported glTF animation, its index (0, 1, …) or \"all\"");
+    }
+  }
 
   if (block.has("tracks")) {
     const std::vector<Parameters> tracks = block.child_array("tracks");

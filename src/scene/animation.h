@@ -4,6 +4,7 @@
 //   "animation": {
 //     "frames": [1, 48], "fps": 24,
 //     "sample_pattern": "fixed",          // or "per_frame"
+//     "clip": "Walk",                     // imported glTF animation: NAME, INDEX or "all"
 //     "tracks": [{"path": "objects.0.transform.rotate",
 //                 "keys": [[1, [0, 0, 0]], [49, [0, 360, 0]]],
 //                 "interpolation": "linear"}]}
@@ -38,6 +39,18 @@ struct AnimationTrack {
   int index = 0;         // in animation.tracks
 };
 
+// Which of an imported glTF file's animations (clips) play: by default the
+// file's clips together when they move different nodes (one action per
+// object, as Blender exports them) and only the first when several move the
+// same nodes (alternative takes: walk, run…); or the one named or numbered;
+// or all of them at once.
+struct ClipChoice {
+  enum class Kind { Default, All, Index, Name } kind = Kind::Default;
+  int index = 0;
+  std::string name;
+  SourceLocation where;
+};
+
 struct Animation {
   bool declared = false;  // the scene has an `animation` block
   int first_frame = 1;
@@ -45,7 +58,10 @@ struct Animation {
   double fps = 24.0;
   SamplePattern sample_pattern = SamplePattern::Fixed;
   std::vector<AnimationTrack> tracks;
+  ClipChoice clip;  // `clip`: NAME | INDEX | "all"
 
+  // The time of `frame`: frame f is f/fps seconds, as Blender exports and imports glTF.
+  double seconds(double frame) const { return frame / fps; }
   int frame_count() const { return last_frame - first_frame + 1; }
   // The value of RenderOptions::frame for `frame` (0 for a fixed pattern).
   uint32_t sample_frame(int frame) const;

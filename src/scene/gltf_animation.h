@@ -21,6 +21,7 @@
 #include <Eigen/Geometry>
 
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace limner {
@@ -29,7 +30,8 @@ enum class GltfInterpolation { Linear, Step, CubicSpline };
 
 struct GltfSampler {
   GltfInterpolation interpolation = GltfInterpolation::Linear;
-  int components = 3;          // 3: translation, scale; 4: a rotation quaternion (x, y, z, w)
+  int components = 3;          // 3: translation, scale; 4: a rotation quaternion (x, y, z, w); morph weights: one per target
+  bool morph_weights = false;  // plain numbers (never slerped or normalised), whatever their count
   std::vector<double> times;   // seconds, increasing
   std::vector<double> values;  // per key `components` numbers; ×3 per key for CUBICSPLINE (a, v, b)
 
@@ -47,28 +49,48 @@ struct GltfNodePose {
 
 struct GltfNodeChannels {
   std::optional<GltfSampler> translation, rotation, scale;
+  std::optional<GltfSampler> weights;  // morph-target weights (components = the number of targets)
   bool animated() const { return translation || rotation || scale; }
 };
 
+// One glTF animation: its channels per node of the file, and its key-time span.
+struct GltfClip {
+  std::string name;                       // as the file names it (may be empty)
+  std::vector<GltfNodeChannels> channels;  // per node of the file
+  double start = 0.0, end = 0.0;          // earliest and latest key time of any channel, seconds
+};
+
+// Which clips a pose samples: one clip by index, or every clip at once.
+inline constexpr int kAllClips = -1;
+
 class GltfSceneAnimation {
  public:
-  // Per node of the file: its rest pose, its parent (−1 for a root) and its channels.
-  GltfSceneAnimation(std::vector<GltfNodePose> rest, std::vector<int> parents, std::vector<GltfNodeChannels> channels);
+  // Per node of the file: its rest pose and its parent (−1 for a root); the file's clips.
+  GltfSceneAnimation(std::vector<GltfNodePose> rest, std::vector<int> parents, std::vector<GltfClip> clips);
 
-  // T·R·S of `node` at `seconds`, its animated properties sampled.
-  Mat4d local_at(int node, double seconds) const;
+  // T·R·S of `node` at `seconds`, its properties animated by `clip` sampled.
+  Mat4d local_at(int node, double seconds, int clip = kAllClips) const;
   // The node's world matrix at `seconds` (its ancestors' animation included).
-  Mat4d world_at(int node, double seconds) const;
-  // The latest key time of any channel.
-  double duration() const { return duration_; }
-  // Whether `node` or one of its ancestors is animated.
-  bool moves(int node) const;
+  Mat4d world_at(int node, double seconds, int clip = kAllClips) const;
+  // The morph weights of `node` at `seconds`: `rest` unless `clip` animates them.
+  std::vector<double> weights_at(int node, double seconds, int clip, const std::vector<double>& rest) const;
+  const std::vector<GltfClip>& clips() const { return clips_; }
+  // The earliest and latest key time of `clip` (of all clips for kAllClips); 0 without clips.
+  double start(int clip = kAllClips) const;
+  double end(int clip = kAllClips) const;
+  double duration() const { return end(); }
+  // Whether `node` or one of its ancestors is moved by `clip`.
+  bool moves(int node, int clip = kAllClips) const;
+  // Whether two clips animate the same property of the same node (alternative takes, not parts of one motion).
+  bool clips_overlap() const;
 
  private:
+  // The channel for `node`'s `property` in `clip`: the last clip's that has one for kAllClips.
+  const GltfSampler* channel(int node, int clip, std::optional<GltfSampler> GltfNodeChannels::*property) const;
+
   std::vector<GltfNodePose> rest_;
   std::vector<int> parents_;
-  std::vector<GltfNodeChannels> channels_;
-  double duration_ = 0.0;
+  std::vector<GltfClip> clips_;
 };
 
 }  // namespace limner

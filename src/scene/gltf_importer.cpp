@@ -25,8 +25,10 @@
 #include <cstring>
 #include <map>
 #include <numbers>
+#include <cmath>
 #include <optional>
 #include <string_view>
+#include <tuple>
 #include <utility>
 
 namespace limner {
@@ -177,13 +179,24 @@ class GltfReader {
     on_path_.assign(model_.nodes.size(), false);
     parents_.assign(model_.nodes.size(), -1);
     for (int root : roots) visit(root, Mat4d::Identity());
-    if (!model_.animations.empty()) read_animations();
+    read_skins();
+    const bool deforms = std::any_of(scene_.object_deformers.begin(), scene_.object_deformers.end(),
+                                     [](const ObjectDeformer& d) { return d.deformation != nullptr; });
+    if (!model_.animations.empty() || deforms) read_animations();
+    warn_about_extensions();
     return std::move(scene_);
   }
 
  private:
   [[noreturn]] void fail(const std::string& message) const {
     throw_input_error(where_, "glTF file '" + label_ + "': " + message);
+  }
+
+  // One warning per kind, the first occurrence's message.
+  void warn(const std::string& kind, const std::string& message) {
+    for (const SceneWarning& warning : scene_.warnings)
+      if (warning.kind == kind) return;
+    scene_.warnings.push_back({kind, label_ + ": " + message});
   }
 
   void visit(int node_index, const Mat4d& parent_to_world) {
@@ -219,7 +232,10 @@ class GltfReader {
         !node.name.empty() ? node.name : (!mesh.name.empty() ? mesh.name : "mesh " + std::to_string(node.mesh));
     for (size_t p = 0; p < mesh.primitives.size(); ++p) {
       std::shared_ptr<const TriangleMesh> triangles = primitive_mesh(node.mesh, int(p));
-      if (!triangles) continue;  // points or lines
+      if (!triangles) {
+        warn("point and line primitives", "mesh '" + mesh_name + "' has point or line primitives, which limner does not draw");
+        continue;
+      }
       ObjectDesc object;
       object.name = mesh.primitives.size() > 1 ? base_name + "/primitive " + std::to_string(p) : base_name;
       object.mesh = std::move(triangles);
@@ -228,6 +244,7 @@ class GltfReader {
       object.where = where_;
       scene_.objects.push_back(std::move(object));
       scene_.object_nodes.push_back(node_index);
+      scene_.object_deformers.push_back(object_deformer(node_index, int(p)));
     }
   }
 
@@ -518,17 +535,25 @@ class GltfReader {
         pose.rotation = Eigen::Quaterniond(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
       if (node.scale.size() == 3) pose.scale = Vec3d(node.scale[0], node.scale[1], node.scale[2]);
     }
-    std::vector<GltfNodeChannels> channels(model_.nodes.size());
-    bool any = false;
+    std::vector<GltfClip> clips;
     for (size_t a = 0; a < model_.animations.size(); ++a) {
       const tinygltf::Animation& animation = model_.animations[a];
       const std::string what = "animation " + (animation.name.empty() ? std::to_string(a) : "'" + animation.name + "'");
+      GltfClip clip;
+      clip.name = animation.name;
+      clip.channels.resize(model_.nodes.size());
       for (size_t c = 0; c < animation.channels.size(); ++c) {
         const tinygltf::AnimationChannel& channel = animation.channels[c];
         const std::string channel_what = what + " channel " + std::to_string(c);
         const std::string& path = channel.target_path;
-        if (path != "translation" && path != "rotation" && path != "scale") continue;  // morph weights, extensions
-        if (channel.target_node < 0) continue;  // targets given by an extension
+        if (path != "translation" && path != "rotation" && path != "scale" && path != "weights") {
+          warn("animation path " + path, channel_what + " animates '" + path + "', which limner does not animate");
+          continue;
+        }
+        if (channel.target_node < 0) {
+          warn("animation targets from extensions", channel_what + " targets no node (an extension's target), ignored");
+          continue;
+        }
         if (channel.target_node >= int(model_.nodes.size()))
           fail(channel_what + " targets node " + std::to_string(channel.target_node) + ", which does not exist");
         if (channel.sampler < 0 || channel.sampler >= int(animation.samplers.size()))
@@ -538,23 +563,187 @@ class GltfReader {
         bool known = true;
         sampler.interpolation = sampler_interpolation(source.interpolation, &known);
         if (!known) fail(channel_what + " has unknown interpolation '" + source.interpolation + "'");
-        sampler.components = path == "rotation" ? 4 : 3;
         sampler.times = read_accessor(source.input, {TINYGLTF_TYPE_SCALAR}, channel_what + " input");
-        sampler.values = read_accessor(source.output, {path == "rotation" ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3},
-                                       channel_what + " output");
         for (size_t k = 1; k < sampler.times.size(); ++k)
           if (!(sampler.times[k] > sampler.times[k - 1])) fail(channel_what + ": key times must increase");
-        const size_t per_key = size_t(sampler.components) * (sampler.interpolation == GltfInterpolation::CubicSpline ? 3 : 1);
+        const size_t keys_per_time = sampler.interpolation == GltfInterpolation::CubicSpline ? 3 : 1;
+        if (path == "weights") {
+          sampler.morph_weights = true;
+          sampler.values = read_accessor(source.output, {TINYGLTF_TYPE_SCALAR}, channel_what + " output");
+          const size_t targets = node_target_count(channel.target_node);
+          if (targets == 0) fail(channel_what + " animates the weights of a node without morph targets");
+          sampler.components = int(targets);
+        } else {
+          sampler.components = path == "rotation" ? 4 : 3;
+          sampler.values = read_accessor(source.output, {path == "rotation" ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3},
+                                         channel_what + " output");
+        }
+        const size_t per_key = size_t(sampler.components) * keys_per_time;
         if (sampler.values.size() != sampler.times.size() * per_key)
           fail(channel_what + " has " + std::to_string(sampler.values.size() / sampler.components) +
                " output elements for " + std::to_string(sampler.times.size()) + " key times");
         if (sampler.times.empty()) continue;
-        GltfNodeChannels& target = channels[channel.target_node];
-        (path == "translation" ? target.translation : path == "rotation" ? target.rotation : target.scale) = std::move(sampler);
-        any = true;
+        GltfNodeChannels& target = clip.channels[channel.target_node];
+        (path == "translation" ? target.translation
+         : path == "rotation"  ? target.rotation
+         : path == "scale"     ? target.scale
+                               : target.weights) = std::move(sampler);
       }
+      clips.push_back(std::move(clip));
     }
-    if (any) scene_.animation = std::make_shared<GltfSceneAnimation>(std::move(rest), parents_, std::move(channels));
+    scene_.animation = std::make_shared<GltfSceneAnimation>(std::move(rest), parents_, std::move(clips));
+  }
+
+  // ---- skins and morph targets (glTF 2.0 §3.7.2.2, §3.7.3) ------------------
+
+  // The morph targets of the mesh on `node_index` (0: none, or no mesh).
+  size_t node_target_count(int node_index) const {
+    const int mesh = model_.nodes[node_index].mesh;
+    if (mesh < 0 || mesh >= int(model_.meshes.size())) return 0;
+    size_t targets = 0;
+    for (const tinygltf::Primitive& primitive : model_.meshes[mesh].primitives)
+      targets = std::max(targets, primitive.targets.size());
+    return targets;
+  }
+
+  ObjectDeformer object_deformer(int node_index, int primitive_index) {
+    const tinygltf::Node& node = model_.nodes[node_index];
+    ObjectDeformer deformer;
+    deformer.deformation = primitive_deformation(node.mesh, primitive_index, node.skin >= 0);
+    if (!deformer.deformation) return deformer;
+    if (node.skin >= 0) {
+      if (node.skin >= int(model_.skins.size()))
+        fail(node_label(node_index) + " refers to skin " + std::to_string(node.skin) + ", which does not exist");
+      if (deformer.deformation->skinned()) deformer.skin = node.skin;
+    }
+    const size_t targets = deformer.deformation->target_count();
+    if (node.weights.size() == targets) deformer.weights = node.weights;
+    else deformer.weights = deformer.deformation->default_weights;
+    return deformer;
+  }
+
+  // Morph targets and skin weights of one primitive, shared by every node instancing it; null when it has neither.
+  std::shared_ptr<const MeshDeformation> primitive_deformation(int mesh_index, int primitive_index, bool with_skin) {
+    const auto key = std::make_tuple(mesh_index, primitive_index, with_skin);
+    if (auto found = deformations_.find(key); found != deformations_.end()) return found->second;
+    std::shared_ptr<const MeshDeformation> made = build_deformation(mesh_index, primitive_index, with_skin);
+    deformations_.emplace(key, made);
+    return made;
+  }
+
+  std::shared_ptr<const MeshDeformation> build_deformation(int mesh_index, int primitive_index, bool with_skin) {
+    const tinygltf::Mesh& source = model_.meshes[mesh_index];
+    const tinygltf::Primitive& primitive = source.primitives[primitive_index];
+    const std::string what = "mesh '" + (source.name.empty() ? std::to_string(mesh_index) : source.name) +
+                             "' primitive " + std::to_string(primitive_index);
+    const std::shared_ptr<const TriangleMesh> mesh = primitive_mesh(mesh_index, primitive_index);
+    const size_t vertex_count = mesh->vertex_count();
+    auto deformation = std::make_shared<MeshDeformation>();
+    auto vectors = [&](const std::map<std::string, int>& attributes, const char* name, const std::string& label) {
+      std::vector<Vec3f> out;
+      const auto found = attributes.find(name);
+      if (found == attributes.end()) return out;
+      const std::vector<double> values = read_accessor(found->second, {TINYGLTF_TYPE_VEC3}, label);
+      if (values.size() != 3 * vertex_count)
+        fail(label + " has " + std::to_string(values.size() / 3) + " elements for " + std::to_string(vertex_count) + " vertices");
+      out.resize(vertex_count);
+      for (size_t v = 0; v < vertex_count; ++v) out[v] = Vec3f(float(values[3 * v]), float(values[3 * v + 1]), float(values[3 * v + 2]));
+      return out;
+    };
+    for (size_t t = 0; t < primitive.targets.size(); ++t) {
+      const std::string label = what + " morph target " + std::to_string(t);
+      deformation->target_positions.push_back(vectors(primitive.targets[t], "POSITION", label + " POSITION"));
+      deformation->target_normals.push_back(mesh->has_normals() ? vectors(primitive.targets[t], "NORMAL", label + " NORMAL")
+                                                                : std::vector<Vec3f>{});
+      if (primitive.targets[t].count("TANGENT")) warn("morph target tangents", label + " has tangents, which limner does not use");
+    }
+    deformation->default_weights.assign(primitive.targets.size(), 0.0);
+    if (source.weights.size() == primitive.targets.size()) deformation->default_weights = source.weights;
+
+    if (with_skin) {
+      // JOINTS_n / WEIGHTS_n come in pairs of four influences each.
+      std::vector<std::vector<double>> joint_sets, weight_sets;
+      for (int set = 0;; ++set) {
+        const auto joints = primitive.attributes.find("JOINTS_" + std::to_string(set));
+        const auto weights = primitive.attributes.find("WEIGHTS_" + std::to_string(set));
+        if (joints == primitive.attributes.end() || weights == primitive.attributes.end()) {
+          if (joints != weights) fail(what + " has JOINTS_" + std::to_string(set) + " or WEIGHTS_" + std::to_string(set) + " without the other");
+          break;
+        }
+        const std::string n = std::to_string(set);
+        joint_sets.push_back(read_accessor(joints->second, {TINYGLTF_TYPE_VEC4}, what + " JOINTS_" + n));
+        weight_sets.push_back(read_accessor(weights->second, {TINYGLTF_TYPE_VEC4}, what + " WEIGHTS_" + n));
+        if (joint_sets.back().size() != 4 * vertex_count || weight_sets.back().size() != 4 * vertex_count)
+          fail(what + " JOINTS_" + n + "/WEIGHTS_" + n + " do not have one element per vertex");
+      }
+      const int influences = int(4 * joint_sets.size());
+      deformation->influences = influences;
+      deformation->joints.resize(vertex_count * influences);
+      deformation->weights.resize(vertex_count * influences);
+      for (size_t v = 0; v < vertex_count; ++v)
+        for (int k = 0; k < influences; ++k) {
+          const double joint = joint_sets[k / 4][4 * v + k % 4];
+          const double weight = weight_sets[k / 4][4 * v + k % 4];
+          if (!(joint >= 0.0) || !(weight >= 0.0) || !std::isfinite(weight))
+            fail(what + ": vertex " + std::to_string(v) + " has a negative or non-finite joint or weight");
+          deformation->joints[v * influences + k] = int(joint);
+          deformation->weights[v * influences + k] = float(weight);
+        }
+    }
+    if (deformation->target_count() == 0 && !deformation->skinned()) return nullptr;
+    return deformation;
+  }
+
+  void read_skins() {
+    for (size_t s = 0; s < model_.skins.size(); ++s) {
+      const tinygltf::Skin& source = model_.skins[s];
+      const std::string what = "skin " + (source.name.empty() ? std::to_string(s) : "'" + source.name + "'");
+      ImportedSkin skin;
+      skin.name = source.name;
+      skin.joints = source.joints;
+      for (int joint : skin.joints)
+        if (joint < 0 || joint >= int(model_.nodes.size()))
+          fail(what + " has joint node " + std::to_string(joint) + ", which does not exist");
+      skin.inverse_bind.assign(skin.joints.size(), Mat4d::Identity());
+      if (source.inverseBindMatrices >= 0) {
+        const std::vector<double> values =
+            read_accessor(source.inverseBindMatrices, {TINYGLTF_TYPE_MAT4}, what + " inverseBindMatrices");
+        if (values.size() != 16 * skin.joints.size())
+          fail(what + " has " + std::to_string(values.size() / 16) + " inverse bind matrices for " +
+               std::to_string(skin.joints.size()) + " joints");
+        for (size_t j = 0; j < skin.joints.size(); ++j) skin.inverse_bind[j] = Eigen::Map<const Mat4d>(&values[16 * j]);
+      }
+      scene_.skins.push_back(std::move(skin));
+    }
+    // Each skinned object's joint indices must name joints of its skin.
+    for (size_t i = 0; i < scene_.object_deformers.size(); ++i) {
+      const ObjectDeformer& deformer = scene_.object_deformers[i];
+      if (!deformer.deformation) continue;
+      if (deformer.skin >= 0) {
+        const size_t joints = scene_.skins[deformer.skin].joints.size();
+        for (size_t k = 0; k < deformer.deformation->joints.size(); ++k)
+          if (deformer.deformation->weights[k] > 0.0f && size_t(deformer.deformation->joints[k]) >= joints)
+            fail("object '" + scene_.objects[i].name + "' uses joint " + std::to_string(deformer.deformation->joints[k]) +
+                 " of a skin with " + std::to_string(joints) + " joints");
+        scene_.objects[i].skin_joints = int(joints);
+      }
+      scene_.objects[i].morph_targets = int(deformer.deformation->target_count());
+    }
+  }
+
+  // Extensions limner reads; everything else the file uses is reported once.
+  void warn_about_extensions() {
+    for (const std::string& extension : model_.extensionsUsed) {
+      if (extension == "KHR_lights_punctual") continue;
+      std::string what = "uses the extension " + extension + ", which limner ignores";
+      if (extension.rfind("KHR_materials_", 0) == 0)
+        what += " (the looks take their colours from the scene's styles)";
+      else if (extension == "EXT_mesh_gpu_instancing")
+        what += ": only each node's own mesh is drawn, not its instances";
+      else if (extension == "KHR_draco_mesh_compression" || extension == "EXT_meshopt_compression")
+        what += " (compressed meshes cannot be read)";
+      warn("extension " + extension, what);
+    }
   }
 
   std::string label_;
@@ -562,6 +751,7 @@ class GltfReader {
   SourceLocation where_;
   ImportedScene scene_;
   std::map<std::pair<int, int>, std::shared_ptr<const TriangleMesh>> meshes_;
+  std::map<std::tuple<int, int, bool>, std::shared_ptr<const MeshDeformation>> deformations_;
   std::vector<bool> on_path_;
   std::vector<int> parents_;
 };
@@ -590,22 +780,42 @@ std::string_view gltf_json_text(const std::vector<unsigned char>& bytes, bool bi
 
 }  // namespace
 
-ImportedScene imported_scene_at(const ImportedScene& scene, double seconds) {
+ImportedScene imported_scene_at(const ImportedScene& scene, double seconds, int clip) {
   if (!scene.animation) return scene;
   const GltfSceneAnimation& animation = *scene.animation;
   ImportedScene posed = scene;
-  for (size_t i = 0; i < posed.objects.size() && i < posed.object_nodes.size(); ++i)
-    if (animation.moves(posed.object_nodes[i]))
-      posed.objects[i].transform = animation.world_at(posed.object_nodes[i], seconds).cast<float>();
+  // Joint matrices per skin, computed once for all the objects bound to it.
+  std::vector<std::vector<Mat4d>> joint_matrices(scene.skins.size());
+  for (size_t s = 0; s < scene.skins.size(); ++s) {
+    const ImportedSkin& skin = scene.skins[s];
+    joint_matrices[s].resize(skin.joints.size());
+    for (size_t j = 0; j < skin.joints.size(); ++j)
+      joint_matrices[s][j] = animation.world_at(skin.joints[j], seconds, clip) * skin.inverse_bind[j];
+  }
+  for (size_t i = 0; i < posed.objects.size() && i < posed.object_nodes.size(); ++i) {
+    ObjectDesc& object = posed.objects[i];
+    const int node = posed.object_nodes[i];
+    if (animation.moves(node, clip)) object.transform = animation.world_at(node, seconds, clip).cast<float>();
+    if (i >= scene.object_deformers.size() || !scene.object_deformers[i].deformation) continue;
+    const ObjectDeformer& deformer = scene.object_deformers[i];
+    const std::vector<double> weights = animation.weights_at(node, seconds, clip, deformer.weights);
+    static const std::vector<Mat4d> no_joints;
+    const std::vector<Mat4d>& joints = deformer.skin >= 0 ? joint_matrices[deformer.skin] : no_joints;
+    auto deformed = std::make_shared<TriangleMesh>(deform_mesh(*object.mesh, *deformer.deformation, weights, joints));
+    object.rest_mesh = object.mesh;
+    object.mesh = std::move(deformed);
+    // The skinned mesh's own node transform is ignored (glTF 2.0 §3.7.3.3): the joints place it.
+    if (deformer.skin >= 0) object.transform = Mat4f::Identity();
+  }
   for (size_t i = 0; i < posed.cameras.size() && i < posed.camera_nodes.size(); ++i) {
-    if (!animation.moves(posed.camera_nodes[i])) continue;
-    const std::optional<Frame> frame = orthonormal_frame(animation.world_at(posed.camera_nodes[i], seconds));
+    if (!animation.moves(posed.camera_nodes[i], clip)) continue;
+    const std::optional<Frame> frame = orthonormal_frame(animation.world_at(posed.camera_nodes[i], seconds, clip));
     if (!frame) throw_input_error(posed.cameras[i].where, "the animated camera '" + posed.cameras[i].name + "' degenerates (zero scale)");
     place_camera(posed.cameras[i], *frame);
   }
   for (size_t i = 0; i < posed.lights.size() && i < posed.light_nodes.size(); ++i) {
-    if (!animation.moves(posed.light_nodes[i])) continue;
-    const std::optional<Frame> frame = orthonormal_frame(animation.world_at(posed.light_nodes[i], seconds));
+    if (!animation.moves(posed.light_nodes[i], clip)) continue;
+    const std::optional<Frame> frame = orthonormal_frame(animation.world_at(posed.light_nodes[i], seconds, clip));
     if (!frame) throw_input_error(posed.lights[i].where, "the animated light '" + posed.lights[i].name + "' degenerates (zero scale)");
     place_light(posed.lights[i], *frame);
   }

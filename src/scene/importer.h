@@ -4,6 +4,7 @@
 
 #include "core/error.h"
 #include "scene/gltf_animation.h"
+#include "scene/mesh_deformation.h"
 #include "scene/scene_desc.h"
 
 #include <filesystem>
@@ -11,6 +12,21 @@
 #include <vector>
 
 namespace limner {
+
+// A glTF skin: its joints (node indices) and their inverse bind matrices.
+struct ImportedSkin {
+  std::string name;
+  std::vector<int> joints;
+  std::vector<Mat4d> inverse_bind;  // one per joint (identity when the file gives none)
+};
+
+// How one imported object deforms: its primitive's morph targets and skin
+// weights, the skin it is bound to (−1: none) and its node's morph weights.
+struct ObjectDeformer {
+  std::shared_ptr<const MeshDeformation> deformation;  // null: the object is rigid
+  int skin = -1;
+  std::vector<double> weights;  // the node's `weights`, else the mesh's, else zeros
+};
 
 struct ImportedScene {
   std::vector<ObjectDesc> objects;  // one per glTF mesh primitive / Assimp mesh instance, world transform baked into `transform`
@@ -20,6 +36,10 @@ struct ImportedScene {
   // objects / cameras / lights, the node it came from (so it can be posed).
   std::shared_ptr<const GltfSceneAnimation> animation;
   std::vector<int> object_nodes, camera_nodes, light_nodes;
+  std::vector<ImportedSkin> skins;
+  std::vector<ObjectDeformer> object_deformers;  // one per object
+  // What the file holds that limner does not use, one entry per kind.
+  std::vector<SceneWarning> warnings;
 };
 
 // glTF 2.0 (.gltf, .glb). Errors (unreadable, malformed) are BadInput at `where`, naming the file.
@@ -29,11 +49,15 @@ ImportedScene import_gltf(const std::filesystem::path& file, const SourceLocatio
 // per Assimp mesh, node transforms applied. Cameras and lights are ignored.
 ImportedScene import_mesh_file(const std::filesystem::path& file, const SourceLocation& where);
 
-// The scene posed `seconds` into its animation: every object, camera and
-// light under an animated node placed by its sampled world matrix. A scene
-// without animation comes back as it is. A camera or light whose animated
-// matrix degenerates (zero scale) is a BadInput error at its location.
-ImportedScene imported_scene_at(const ImportedScene& scene, double seconds);
+// The scene posed `seconds` into clip `clip` of its animation (kAllClips:
+// every clip at once): every object, camera and light under an animated node
+// placed by its sampled world matrix, morph targets weighted and skins bound
+// (a skinned object's vertices are then in world space and its transform the
+// identity, glTF 2.0 §3.7.3.3; its rest_mesh is the mesh as stored). A scene
+// without animation, skins or morph targets comes back as it is. A camera or
+// light whose animated matrix degenerates (zero scale) is a BadInput error at
+// its location.
+ImportedScene imported_scene_at(const ImportedScene& scene, double seconds, int clip = kAllClips);
 
 // Dispatches on the extension.
 ImportedScene import_file(const std::filesystem::path& file, const SourceLocation& where);

@@ -1,18 +1,27 @@
 // Mesh files in any format Assimp reads (OBJ, PLY, STL, FBX, Collada, …):
 // one TriangleMesh per Assimp mesh, shared by the nodes that instance it, with
-// the node transforms baked into ObjectDesc::transform. Cameras and lights are
-// ignored (for glTF use import_gltf: Assimp 5.2 gets glTF cameras wrong).
+// the node transforms baked into ObjectDesc::transform. Polygons, quads,
+// strips and fans are triangulated (aiProcess_Triangulate), per-corner
+// normals and texture coordinates kept. Cameras, lights, animations, bones
+// and point or line primitives are not used, each said once in a warning
+// (for glTF use import_gltf: Assimp 5.2 gets glTF cameras wrong). PLY
+// triangle strips (`tristrips`), which Assimp 5.2 reads as one triangle, are
+// read by read_ply_triangle_strips. A file that yields far fewer triangles
+// than the faces it declares (PLY `element face N`, OBJ `f` lines) is an error.
 #include "scene/importer.h"
 
 #include "core/file_confinement.h"
+#include "scene/ply_header.h"
 
 #include <assimp/DefaultIOSystem.h>
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <system_error>
 
 namespace limner {
@@ -28,6 +37,22 @@ Mat4d to_eigen(const aiMatrix4x4& m) {
   return result;
 }
 
+// Checks a mesh read from `label` (BadInput naming the file) and gives it unit
+// normals: the file's when every one is usable, else computed from the faces.
+void finish_mesh(TriangleMesh& mesh, const std::string& label, const SourceLocation& where) {
+  try {
+    validate_mesh(mesh, where);
+  } catch (const Error& error) {
+    throw_input_error(where, "mesh file '" + label + "': " + error.message());
+  }
+  bool normals_usable = mesh.has_normals();
+  for (const Vec3f& n : mesh.normals) normals_usable = normals_usable && n.squaredNorm() > 0.0f;
+  if (normals_usable)
+    for (Vec3f& n : mesh.normals) n.normalize();
+  else
+    compute_vertex_normals(mesh);
+}
+
 class MeshFileReader {
  public:
   MeshFileReader(const std::filesystem::path& file, const aiScene& scene, const SourceLocation& where)
@@ -36,12 +61,36 @@ class MeshFileReader {
   ImportedScene read() {
     if (scene_.mRootNode) visit(*scene_.mRootNode, Mat4d::Identity());
     if (result_.objects.empty()) fail("the file has no triangles");
+    if (scene_.mNumCameras > 0) warn("cameras", "its cameras are not used (limner reads cameras from glTF files and scenes)");
+    if (scene_.mNumLights > 0) warn("lights", "its lights are not used (limner reads lights from glTF files and scenes)");
+    if (scene_.mNumAnimations > 0) warn("animations", "its animations are not played (limner plays glTF animation)");
+    for (unsigned m = 0; m < scene_.mNumMeshes; ++m) {
+      const aiMesh& mesh = *scene_.mMeshes[m];
+      if (mesh.mNumBones > 0) warn("skins", "mesh '" + mesh_label(m) + "' has bones, which are not used (its rest pose is drawn)");
+      if (mesh.mNumAnimMeshes > 0) warn("morph targets", "mesh '" + mesh_label(m) + "' has morph targets, which are not used");
+      if (!(mesh.mPrimitiveTypes & aiPrimitiveType_TRIANGLE))
+        warn("point and line primitives", "mesh '" + mesh_label(m) + "' holds points or lines, which limner does not draw");
+    }
     return std::move(result_);
+  }
+
+  // Triangles of the distinct meshes read.
+  size_t triangle_count() const {
+    size_t total = 0;
+    for (const auto& mesh : meshes_)
+      if (mesh && *mesh) total += (*mesh)->triangle_count();
+    return total;
   }
 
  private:
   [[noreturn]] void fail(const std::string& message) const {
     throw_input_error(where_, "mesh file '" + label_ + "': " + message);
+  }
+
+  void warn(const std::string& kind, const std::string& message) {
+    for (const SceneWarning& warning : result_.warnings)
+      if (warning.kind == kind) return;
+    result_.warnings.push_back({kind, label_ + ": " + message});
   }
 
   void visit(const aiNode& node, const Mat4d& parent_to_world) {
@@ -107,17 +156,7 @@ class MeshFileReader {
       if (face.mNumIndices != 3) continue;  // a stray point or line
       mesh->triangles.emplace_back(int(face.mIndices[0]), int(face.mIndices[1]), int(face.mIndices[2]));
     }
-    try {
-      validate_mesh(*mesh, where_);
-    } catch (const Error& error) {
-      fail(error.message());
-    }
-    bool normals_usable = mesh->has_normals();
-    for (const Vec3f& n : mesh->normals) normals_usable = normals_usable && n.squaredNorm() > 0.0f;
-    if (normals_usable)
-      for (Vec3f& n : mesh->normals) n.normalize();
-    else
-      compute_vertex_normals(*mesh);
+    finish_mesh(*mesh, label_, where_);
     return mesh;
   }
 
@@ -145,6 +184,44 @@ class ConfinedIOSystem : public Assimp::DefaultIOSystem {
   std::filesystem::path folder_;
 };
 
+std::string lowercase_extension(const std::filesystem::path& file) {
+  std::string extension = file.extension().string();
+  for (char& c : extension) c = char(std::tolower((unsigned char)c));
+  return extension;
+}
+
+// The faces a file says it has (each gives at least one triangle); 0 when the format does not say.
+size_t declared_faces(const std::filesystem::path& file, const std::optional<PlyHeader>& ply) {
+  if (ply) {
+    const PlyElement* faces = ply->element("face");
+    return faces ? faces->count : 0;
+  }
+  if (lowercase_extension(file) != ".obj") return 0;
+  std::ifstream in(file);
+  std::string line;
+  size_t faces = 0;
+  while (std::getline(in, line)) {
+    const size_t start = line.find_first_not_of(" \t");
+    if (start != std::string::npos && line.compare(start, 2, "f ") == 0) ++faces;
+  }
+  return faces;
+}
+
+ImportedScene import_ply_strips(const std::filesystem::path& file, const PlyHeader& header, const SourceLocation& where) {
+  auto mesh = std::make_shared<TriangleMesh>(read_ply_triangle_strips(file, header, where));
+  if (mesh->triangles.empty()) throw_input_error(where, "mesh file '" + file.string() + "': its triangle strips hold no triangles");
+  finish_mesh(*mesh, file.string(), where);
+  ImportedScene scene;
+  ObjectDesc object;
+  object.name = mesh->name;
+  object.mesh = std::move(mesh);
+  object.mesh_source = file.string();
+  object.where = where;
+  scene.objects.push_back(std::move(object));
+  scene.object_deformers.resize(1);
+  return scene;
+}
+
 }  // namespace
 
 ImportedScene import_mesh_file(const std::filesystem::path& file, const SourceLocation& where) {
@@ -157,6 +234,9 @@ ImportedScene import_mesh_file(const std::filesystem::path& file, const SourceLo
   if (!std::ifstream(file, std::ios::binary))
     throw_input_error(where, "cannot read mesh file '" + label + "': permission denied");
 
+  const std::optional<PlyHeader> ply = lowercase_extension(file) == ".ply" ? read_ply_header(file) : std::nullopt;
+  if (ply && ply->element("tristrips") && !ply->element("face")) return import_ply_strips(file, *ply, where);
+
   // No aiProcess_ConvertToLeftHanded (limner is right-handed, like the files)
   // and no aiProcess_FlipUVs: texture coordinates stay as the file stores them.
   Assimp::Importer importer;
@@ -168,7 +248,16 @@ ImportedScene import_mesh_file(const std::filesystem::path& file, const SourceLo
     if (message.empty()) message = "Assimp could not read it";
     throw_input_error(where, "cannot read mesh file '" + label + "': " + message);
   }
-  return MeshFileReader(file, *scene, where).read();
+  MeshFileReader reader(file, *scene, where);
+  ImportedScene imported = reader.read();
+  imported.object_deformers.resize(imported.objects.size());
+  const size_t declared = declared_faces(file, ply);
+  const size_t read = reader.triangle_count();
+  if (read < declared / 2)
+    throw_input_error(where, "mesh file '" + label + "': it declares " + std::to_string(declared) + " faces but only " +
+                                 std::to_string(read) + (read == 1 ? " triangle" : " triangles") +
+                                 " could be read from it (a truncated or malformed file?)");
+  return imported;
 }
 
 }  // namespace limner

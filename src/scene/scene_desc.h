@@ -90,9 +90,23 @@ struct LightDesc {
   SourceLocation where;
 };
 
+// Something a scene file holds that limner does not use. The application
+// prints each kind once (library code never prints).
+struct SceneWarning {
+  std::string kind;     // e.g. "extension KHR_materials_sheen", "line primitives"
+  std::string message;  // "FILE: what is ignored"
+};
+
 struct ObjectDesc {
   std::string name;
   std::shared_ptr<const TriangleMesh> mesh;
+  // A mesh that deforms (a skin, morph targets): `mesh` is this frame's
+  // shape and `rest_mesh` the mesh as the file stores it, with the same
+  // triangles and vertex order; the looks prepare the rest mesh once and
+  // shade the deformed one with it. Null for a rigid mesh.
+  std::shared_ptr<const TriangleMesh> rest_mesh;
+  int skin_joints = 0;    // joints of the skin deforming it (0: none)
+  int morph_targets = 0;  // morph targets deforming it
   std::string mesh_source;  // "builtin:teapot", a file path, or "file.gltf#mesh/primitive"
   Mat4f transform = Mat4f::Identity();  // object to world
   std::string style;                    // key of `styles`; empty = the default look
@@ -106,6 +120,15 @@ struct StyleDesc {
   Parameters params;  // the style's JSON object (the `look` key already read)
 };
 
+// An animation of an imported glTF file, for `limner info` and --animation.
+struct ClipInfo {
+  std::string file;
+  int index = 0;
+  std::string name;
+  double start = 0.0, end = 0.0;  // seconds
+  bool playing = false;           // sampled for this scene
+};
+
 struct SceneDesc {
   std::string source;  // file the scene came from, or "builtin:demo"
   RenderSettings render;
@@ -114,6 +137,12 @@ struct SceneDesc {
   std::vector<ObjectDesc> objects;
   std::vector<StyleDesc> styles;
   std::optional<Parameters> paints;  // named paints, read by the pigment module
+  // The imported files' cameras (what `camera`: NAME | INDEX picks from) and
+  // clips, and how the camera in use was chosen ("scene", "file", "automatic").
+  std::vector<CameraDesc> file_cameras;
+  std::vector<ClipInfo> clips;
+  std::string camera_source;
+  std::vector<SceneWarning> warnings;  // one per kind
   std::shared_ptr<JsonDocument> document;  // kept so Parameters stay valid and for --set
 
   const StyleDesc* find_style(const std::string& name) const;

@@ -251,21 +251,76 @@ ImportCache& import_cache() {
   return cache;
 }
 
-// The files of one scene at one moment of its animation.
+// The clip of `animation` that plays for `choice` (kAllClips: every clip).
+// The default plays every clip unless two move the same property of a node
+// (alternative takes), then the first, with a warning naming the others.
+int chosen_clip(const GltfSceneAnimation& animation, const ClipChoice& choice, const std::string& file,
+                std::vector<SceneWarning>& warnings) {
+  const std::vector<GltfClip>& clips = animation.clips();
+  auto clip_label = [&](size_t c) { return clips[c].name.empty() ? "#" + std::to_string(c) : "'" + clips[c].name + "'"; };
+  switch (choice.kind) {
+    case ClipChoice::Kind::All: return kAllClips;
+    case ClipChoice::Kind::Index:
+      if (clips.empty()) return kAllClips;
+      if (choice.index >= int(clips.size()))
+        throw_input_error(choice.where, "clip " + std::to_string(choice.index) + " does not exist: '" + file + "' has " +
+                                            std::to_string(clips.size()) + (clips.size() == 1 ? " animation" : " animations") +
+                                            " (0–" + std::to_string(clips.size() - 1) + ")");
+      return choice.index;
+    case ClipChoice::Kind::Name: {
+      std::vector<std::string> names;
+      for (size_t c = 0; c < clips.size(); ++c) {
+        if (clips[c].name == choice.name) return int(c);
+        names.push_back(clips[c].name);
+      }
+      if (clips.empty()) return kAllClips;
+      std::string message = "'" + file + "' has no animation named '" + choice.name + "'";
+      const std::string suggestion = closest_match(choice.name, names);
+      if (!suggestion.empty()) message += " — did you mean '" + suggestion + "'?";
+      message += " (its animations:";
+      for (size_t c = 0; c < clips.size(); ++c) message += " " + clip_label(c);
+      throw_input_error(choice.where, message + ")");
+    }
+    case ClipChoice::Kind::Default: break;
+  }
+  if (clips.size() <= 1 || !animation.clips_overlap()) return kAllClips;
+  std::string others;
+  for (size_t c = 1; c < clips.size(); ++c) others += (c > 1 ? ", " : "") + clip_label(c);
+  warnings.push_back({"unplayed animations", file + ": has " + std::to_string(clips.size()) +
+                                                 " animations of the same nodes; playing the first, " + clip_label(0) +
+                                                 ", not " + others + " (choose one with --animation NAME|INDEX|all)"});
+  return 0;
+}
+
+// The files of one scene at one moment of its animation, with what they
+// hold that is not used (warnings) and their clips.
 class MeshFileCache {
  public:
-  explicit MeshFileCache(double seconds) : seconds_(seconds) {}
+  MeshFileCache(double seconds, ClipChoice clip) : seconds_(seconds), clip_(std::move(clip)) {}
   const ImportedScene& get(const fs::path& file, const SourceLocation& where) {
     auto found = files_.find(file.string());
     if (found == files_.end()) {
       const std::shared_ptr<const ImportedScene> imported = import_cache().get(file, where);
-      found = files_.emplace(file.string(), imported->animation ? imported_scene_at(*imported, seconds_) : *imported).first;
+      warnings.insert(warnings.end(), imported->warnings.begin(), imported->warnings.end());
+      int clip = kAllClips;
+      if (imported->animation) {
+        const GltfSceneAnimation& animation = *imported->animation;
+        clip = chosen_clip(animation, clip_, file.string(), warnings);
+        for (size_t c = 0; c < animation.clips().size(); ++c)
+          clips.push_back(ClipInfo{file.string(), int(c), animation.clips()[c].name, animation.clips()[c].start,
+                                   animation.clips()[c].end, clip == kAllClips || clip == int(c)});
+      }
+      found = files_.emplace(file.string(), imported->animation ? imported_scene_at(*imported, seconds_, clip) : *imported).first;
     }
     return found->second;
   }
 
+  std::vector<SceneWarning> warnings;
+  std::vector<ClipInfo> clips;
+
  private:
   double seconds_;
+  ClipChoice clip_;
   std::map<std::string, ImportedScene> files_;
 };
 
@@ -281,12 +336,11 @@ void read_objects(const Parameters& root, const JsonDocument& document, MeshFile
     const std::string style = p.get_string("style", "");
     const int subdivision = p.get_int("subdivision", 0, 0, 6);
     p.finish();
-    auto add = [&](std::shared_ptr<const TriangleMesh> triangles, const std::string& default_name, const Mat4f& local,
+    auto add = [&](const ObjectDesc& piece, const std::string& default_name, const Mat4f& local,
                    const std::string& source) {
-      ObjectDesc object;
+      ObjectDesc object = piece;
       object.name = name.empty() ? default_name : name;
-      check_subdivision_budget(triangles->triangles.size(), subdivision, "'" + object.name + "'", p.location("subdivision"));
-      object.mesh = std::move(triangles);
+      check_subdivision_budget(object.mesh->triangles.size(), subdivision, "'" + object.name + "'", p.location("subdivision"));
       object.mesh_source = source;
       object.transform = transform * local;
       object.style = style;
@@ -296,7 +350,9 @@ void read_objects(const Parameters& root, const JsonDocument& document, MeshFile
     };
     if (mesh.rfind("builtin:", 0) == 0) {
       const std::string builtin = mesh.substr(8);
-      add(builtin_mesh(builtin, mesh_where), builtin, Mat4f::Identity(), mesh);
+      ObjectDesc piece;
+      piece.mesh = builtin_mesh(builtin, mesh_where);
+      add(piece, builtin, Mat4f::Identity(), mesh);
       continue;
     }
     const fs::path file = document.resolve_file(mesh, mesh_where);
@@ -305,7 +361,7 @@ void read_objects(const Parameters& root, const JsonDocument& document, MeshFile
     for (size_t k = 0; k < imported.objects.size(); ++k) {
       const ObjectDesc& piece = imported.objects[k];
       const std::string piece_name = imported.objects.size() == 1 ? fs::path(mesh).stem().string() : piece.name;
-      add(piece.mesh, piece_name, piece.transform, piece.mesh_source.empty() ? mesh : piece.mesh_source);
+      add(piece, piece_name, piece.transform, piece.mesh_source.empty() ? mesh : piece.mesh_source);
     }
   }
 }
@@ -325,62 +381,203 @@ void read_styles(const Parameters& root, SceneDesc& scene) {
 
 }  // namespace
 
-Json default_lights_json() {
-  return Json::parse(R"([
-    {"type": "directional", "name": "default key", "direction": [0.45, -0.75, -0.5], "color": [1, 0.95, 0.88]},
+Json default_lights_json(const CameraDesc& camera) {
+  // In the camera's frame (x right, y up, z toward the viewer): a warm key
+  // light from the upper left, a cool fill from the right, an ambient term.
+  // For the default camera (at +Z, looking down −Z) these are world directions.
+  const Mat3f to_world = camera.to_world().topLeftCorner<3, 3>();
+  auto direction = [&](const Vec3f& in_camera) {
+    const Vec3f world = (to_world * in_camera.normalized()).normalized();
+    return Json::array({world.x(), world.y(), world.z()});
+  };
+  Json lights = Json::parse(R"([
+    {"type": "directional", "name": "default key", "color": [1, 0.95, 0.88]},
+    {"type": "directional", "name": "default fill", "color": [0.85, 0.9, 1], "intensity": 0.3, "shadows": false},
     {"type": "ambient", "name": "default ambient", "color": [0.8, 0.85, 1], "intensity": 0.2}
   ])");
+  lights[0]["direction"] = direction(Vec3f(0.45f, -0.75f, -0.5f));
+  lights[1]["direction"] = direction(Vec3f(-0.8f, -0.1f, -0.6f));
+  return lights;
 }
 
-std::vector<LightDesc> default_lights() {
+Json default_lights_json() { return default_lights_json(CameraDesc()); }
+
+std::vector<LightDesc> default_lights(const CameraDesc& camera) {
   // Read from their JSON, so a scene that writes them out gets exactly these;
   // not recorded, as they are no key of the scene being read.
   ParameterRecorder not_the_scene;
   const ScopedParameterRecording not_recorded(not_the_scene);
-  const auto document = JsonDocument::from_json(Json::object({{"lights", default_lights_json()}}), "default lights");
+  const auto document =
+      JsonDocument::from_json(Json::object({{"lights", default_lights_json(camera)}}), "default lights");
   std::vector<LightDesc> lights;
   for (const Parameters& light : Parameters(document, JsonPointer()).child_array("lights")) lights.push_back(read_light(light));
   return lights;
 }
 
-CameraDesc frame_objects(const std::vector<ObjectDesc>& objects, float fov_degrees, float aspect) {
-  Vec3f lower = Vec3f::Constant(std::numeric_limits<float>::infinity()), upper = -lower;
-  for (const ObjectDesc& object : objects) {
-    for (const Vec3f& p : object.mesh->positions) {
-      const Vec3f world = transform_point(object.transform, p);
-      lower = lower.cwiseMin(world);
-      upper = upper.cwiseMax(world);
+std::vector<LightDesc> default_lights() { return default_lights(CameraDesc()); }
+
+void add_framing_points(const std::vector<ObjectDesc>& objects, std::vector<FramingPoints>& into) {
+  if (into.size() < objects.size()) into.resize(objects.size());
+  for (size_t i = 0; i < objects.size(); ++i) {
+    const ObjectDesc& object = objects[i];
+    FramingPoints& target = into[i];
+    // At most ~4096 vertices per object and frame: enough for the silhouette's extent.
+    const size_t count = object.mesh->positions.size();
+    const size_t stride = std::max<size_t>(1, count / 4096);
+    for (size_t v = 0; v < count; v += stride) {
+      const Vec3f world = transform_point(object.transform, object.mesh->positions[v]);
+      if (!world.allFinite()) continue;
+      target.points.push_back(world);
+      target.lower = target.lower.cwiseMin(world);
+      target.upper = target.upper.cwiseMax(world);
     }
   }
+}
+
+namespace {
+
+// An object much thinner than it is wide (a ground plane, a backdrop) and much
+// larger than everything else does not set the framing.
+bool is_flat(const FramingPoints& object) {
+  if (object.points.empty()) return false;
+  const Vec3f extent = object.upper - object.lower;
+  return extent.minCoeff() <= 0.02f * extent.maxCoeff();
+}
+
+}  // namespace
+
+CameraDesc fit_camera(const std::vector<FramingPoints>& objects, float fov_degrees, float aspect) {
   CameraDesc camera;
   camera.fov_degrees = fov_degrees;
-  if (objects.empty()) return camera;
+  camera.name = "automatic";
+  Vec3f lower = Vec3f::Constant(std::numeric_limits<float>::infinity()), upper = -lower;
+  for (const FramingPoints& object : objects)
+    if (!is_flat(object)) {
+      lower = lower.cwiseMin(object.lower);
+      upper = upper.cwiseMax(object.upper);
+    }
+  const bool subject = (upper.array() >= lower.array()).all();
+  const float subject_size = subject ? (upper - lower).maxCoeff() : 0.0f;
+  std::vector<const FramingPoints*> used;
+  for (const FramingPoints& object : objects) {
+    if (object.points.empty()) continue;
+    const bool backdrop = subject && is_flat(object) && (object.upper - object.lower).maxCoeff() > 1.5f * subject_size;
+    if (!backdrop) used.push_back(&object);
+  }
+  if (used.empty()) return camera;
+  lower = Vec3f::Constant(std::numeric_limits<float>::infinity());
+  upper = -lower;
+  for (const FramingPoints* object : used) {
+    lower = lower.cwiseMin(object->lower);
+    upper = upper.cwiseMax(object->upper);
+  }
   const Vec3f center = 0.5f * (lower + upper);
-  const float radius = std::max(1e-6f, 0.5f * (upper - lower).norm());
-  // Fit the bounding sphere in the narrower of the two fields of view.
-  const float half_vertical = radians(fov_degrees) * 0.5f;
-  const float half_narrowest = aspect >= 1.0f ? half_vertical : std::atan(std::tan(half_vertical) * aspect);
-  const float distance = radius / std::sin(half_narrowest) * 1.05f;
-  const Vec3f view_direction = Vec3f(0.55f, 0.4f, 1.0f).normalized();
-  camera.look_at = center;
-  camera.position = center + view_direction * distance;
-  camera.name = "automatic framing";
+  const Vec3f extent = upper - lower;
+  // A three-quarter view from the front (glTF's +Z), 30° to the right and 20°
+  // above; a subject much lower than it is wide or deep from 50° above.
+  const float elevation = radians(extent.y() < 0.25f * std::max(extent.x(), extent.z()) ? 50.0f : 20.0f);
+  const float azimuth = radians(30.0f);
+  const Vec3f back(std::sin(azimuth) * std::cos(elevation), std::sin(elevation), std::cos(azimuth) * std::cos(elevation));
+  const Vec3f right = Vec3f::UnitY().cross(back).normalized();
+  const Vec3f up = back.cross(right);
+  // The subject fills 90% of the frame in its limiting direction. With the
+  // camera at center + D·back + sx·right + sy·up looking down −back, a point
+  // (x, y, z) in that frame is inside when |x − sx| ≤ tx·(D − z) and
+  // |y − sy| ≤ ty·(D − z); the smallest D and its shift solve the two
+  // one-sided bounds of each axis exactly.
+  const float fill = 0.9f;
+  const float ty = std::tan(radians(fov_degrees) * 0.5f) * fill;
+  const float tx = ty * std::max(aspect, 1e-3f);
+  float a = -std::numeric_limits<float>::infinity(), b = a, c = a, e = a, z_max = a;
+  for (const FramingPoints* object : used)
+    for (const Vec3f& p : object->points) {
+      const Vec3f q = p - center;
+      const float x = q.dot(right), y = q.dot(up), z = q.dot(back);
+      a = std::max(a, x + tx * z);
+      b = std::max(b, -x + tx * z);
+      c = std::max(c, y + ty * z);
+      e = std::max(e, -y + ty * z);
+      z_max = std::max(z_max, z);
+    }
+  const float radius = std::max(1e-6f, 0.5f * extent.norm());
+  const float distance = std::max({(a + b) / (2.0f * tx), (c + e) / (2.0f * ty), z_max + 1e-3f * radius});
+  const Vec3f target = center + 0.5f * (a - b) * right + 0.5f * (c - e) * up;
+  camera.look_at = target;
+  camera.position = target + distance * back;
   return camera;
 }
 
+CameraDesc frame_objects(const std::vector<ObjectDesc>& objects, float fov_degrees, float aspect) {
+  std::vector<FramingPoints> points;
+  add_framing_points(objects, points);
+  return fit_camera(points, fov_degrees, aspect);
+}
+
+namespace {
+
+// The camera as a scene's "camera" object, so --set camera.KEY edits one key of it.
+Json camera_json(const CameraDesc& camera) {
+  auto vec = [](const Vec3f& v) { return Json::array({v.x(), v.y(), v.z()}); };
+  Json out = Json::object();
+  out["type"] = camera.type == CameraType::Orthographic ? "orthographic" : "perspective";
+  if (camera.type == CameraType::Orthographic) out["height"] = camera.ortho_height;
+  else out["fov"] = camera.fov_degrees;
+  // The point looked at is kept (so a new position still looks at it); a
+  // camera given by a matrix (a file's) looks at one unit ahead.
+  const Mat4f to_world = camera.to_world();
+  const Vec3f position = to_world.block<3, 1>(0, 3);
+  out["position"] = vec(position);
+  out["look_at"] = vec(camera.camera_to_world ? Vec3f(position - to_world.block<3, 1>(0, 2)) : camera.look_at);
+  out["up"] = vec(camera.camera_to_world ? Vec3f(to_world.block<3, 1>(0, 1)) : camera.up);
+  if (!camera.name.empty()) out["name"] = camera.name;
+  return out;
+}
+
+bool is_camera_key(const std::string& assignment) {
+  return assignment.rfind("camera.", 0) == 0;
+}
+
+// An empty `render` object lets --set render.width=… work on any scene, and an
+// empty `animation` block --animation (animation.clip=…).
+void add_blocks_for_overrides(JsonDocument& document, const std::vector<std::string>& overrides) {
+  if (!document.root().is_object()) return;
+  if (!document.root().contains("render")) document.root()["render"] = Json::object();
+  if (!document.root().contains("animation") &&
+      std::any_of(overrides.begin(), overrides.end(), [](const std::string& o) { return o.rfind("animation.", 0) == 0; }))
+    document.root()["animation"] = Json::object();
+}
+
+std::string camera_label(const CameraDesc& camera, size_t index) {
+  return camera.name.empty() ? "#" + std::to_string(index) : "'" + camera.name + "'";
+}
+
+}  // namespace
+
 SceneDesc load_scene_document(std::shared_ptr<JsonDocument> document, const std::vector<std::string>& overrides,
                               std::optional<double> frame) {
+  SceneLoadOptions options;
+  options.frame = frame;
+  return load_scene_document(std::move(document), overrides, options);
+}
+
+SceneDesc load_scene_document(std::shared_ptr<JsonDocument> document, const std::vector<std::string>& all_overrides,
+                              const SceneLoadOptions& options) {
   // The importers check the files they open themselves (glTF buffers, OBJ materials) against this.
   const ScopedFileConfinement confinement(document->confined_folder());
-  // An empty `render` object lets --set render.width=… work on any scene.
-  if (document->root().is_object() && !document->root().contains("render")) document->root()["render"] = Json::object();
+  // camera.KEY overrides edit whichever camera is chosen, so they wait until it is.
+  std::vector<std::string> overrides, camera_overrides;
+  for (const std::string& assignment : all_overrides)
+    (is_camera_key(assignment) ? camera_overrides : overrides).push_back(assignment);
+  add_blocks_for_overrides(*document, overrides);
   for (const std::string& assignment : overrides) apply_override(*document, assignment);
   if (!document->root().is_object())
     throw_input_error(document->locate(JsonPointer()), "a scene file must hold a JSON object");
   // The animation is evaluated after --set (which may edit it), and --set is
   // applied again afterwards, so a value given on the command line wins over a track.
   const Animation animation = read_animation(document);
-  const double at_frame = frame.value_or(double(animation.first_frame));
+  // Without a frame: the first of the range, which imported glTF animation may set.
+  const double at_frame =
+      options.frame ? *options.frame : double(read_scene_animation(*document).first_frame);
   if (!animation.tracks.empty()) {
     apply_animation(*document, animation, at_frame);
     for (const std::string& assignment : overrides) apply_override(*document, assignment);
@@ -394,9 +591,8 @@ SceneDesc load_scene_document(std::shared_ptr<JsonDocument> document, const std:
   for (const char* key : {"render", "camera", "lights", "objects", "styles", "paints", "import", "animation"}) root.accept(key);
   read_render_settings(root, scene.render);
 
-  // glTF time 0 is frame 1, as Blender exports it.
-  MeshFileCache files((at_frame - 1.0) / animation.fps);
-  std::vector<CameraDesc> imported_cameras;
+  // Frame f is time f/fps, as Blender exports and imports glTF.
+  MeshFileCache files(animation.seconds(at_frame), animation.clip);
   if (root.has("import")) {
     const Json& value = root.get_json("import");
     std::vector<std::string> imports;
@@ -409,7 +605,7 @@ SceneDesc load_scene_document(std::shared_ptr<JsonDocument> document, const std:
       const fs::path file = document->resolve_file(path, root.location("import"));
       const ImportedScene& imported = files.get(file, root.location("import"));
       scene.objects.insert(scene.objects.end(), imported.objects.begin(), imported.objects.end());
-      imported_cameras.insert(imported_cameras.end(), imported.cameras.begin(), imported.cameras.end());
+      scene.file_cameras.insert(scene.file_cameras.end(), imported.cameras.begin(), imported.cameras.end());
       scene.lights.insert(scene.lights.end(), imported.lights.begin(), imported.lights.end());
     }
   }
@@ -419,7 +615,6 @@ SceneDesc load_scene_document(std::shared_ptr<JsonDocument> document, const std:
   if (root.has("lights")) {
     for (const Parameters& light : root.child_array("lights")) scene.lights.push_back(read_light(light));
   }
-  if (scene.lights.empty()) scene.lights = default_lights();
 
   read_styles(root, scene);
   for (const ObjectDesc& object : scene.objects) {
@@ -434,21 +629,110 @@ SceneDesc load_scene_document(std::shared_ptr<JsonDocument> document, const std:
   }
   scene.paints = root.optional_child("paints");
 
+  // The camera: the scene's own "camera" object; else "camera": NAME | INDEX
+  // of an imported file's cameras, or "auto"; by default the first file
+  // camera, else the automatic one.
   const bool size_given = root.has("render") && (root.child("render").has("width") || root.child("render").has("height"));
-  if (root.has("camera")) {
+  const float aspect = float(scene.render.width) / float(scene.render.height);
+  auto automatic_camera = [&] {
+    return options.shot_camera ? *options.shot_camera : frame_objects(scene.objects, 40.0f, aspect);
+  };
+  const Json* choice = root.has("camera") ? &root.get_json("camera") : nullptr;
+  int chosen_file_camera = -1;
+  if (choice && choice->is_object()) {
+    for (const std::string& assignment : camera_overrides) apply_override(*document, assignment);
     scene.camera = read_camera(root.child("camera"));
-  } else if (!imported_cameras.empty()) {
-    scene.camera = imported_cameras.front();
+    scene.camera_source = "scene";
+  } else {
+    const SourceLocation where = choice ? root.location("camera") : document->locate(JsonPointer());
+    if (!choice) {
+      chosen_file_camera = scene.file_cameras.empty() ? -1 : 0;
+    } else if (choice->is_string() && choice->get<std::string>() == "auto") {
+      chosen_file_camera = -1;
+    } else if (choice->is_number_integer()) {
+      const long long index = choice->get<long long>();
+      if (index < 0 || index >= (long long)scene.file_cameras.size())
+        throw_input_error(where, "camera " + std::to_string(index) + " does not exist: the imported files have " +
+                                     std::to_string(scene.file_cameras.size()) +
+                                     (scene.file_cameras.size() == 1 ? " camera" : " cameras") +
+                                     " (use \"auto\" for the automatic one)");
+      chosen_file_camera = int(index);
+    } else if (choice->is_string()) {
+      std::vector<std::string> names{"auto"};
+      for (size_t c = 0; c < scene.file_cameras.size() && chosen_file_camera < 0; ++c) {
+        if (scene.file_cameras[c].name == choice->get<std::string>()) chosen_file_camera = int(c);
+        names.push_back(scene.file_cameras[c].name);
+      }
+      if (chosen_file_camera < 0) {
+        std::string message = "no camera named '" + choice->get<std::string>() + "'";
+        const std::string suggestion = closest_match(choice->get<std::string>(), names);
+        if (!suggestion.empty()) message += " — did you mean '" + suggestion + "'?";
+        message += " (cameras:";
+        for (const std::string& name : names) message += " '" + name + "'";
+        throw_input_error(where, message + ")");
+      }
+    } else {
+      root.fail("camera", "camera must be an object {position, look_at, …}, the name or index of an imported "
+                          "file's camera, or \"auto\"");
+    }
+    if (chosen_file_camera >= 0) {
+      scene.camera = scene.file_cameras[chosen_file_camera];
+      scene.camera_source = "file";
+    } else {
+      scene.camera = automatic_camera();
+      scene.camera_source = "automatic";
+    }
+    if (!camera_overrides.empty()) {
+      // Written out whole, so each override edits one key of the camera in use.
+      const std::optional<float> aspect_ratio = scene.camera.aspect_ratio;
+      document->root()["camera"] = camera_json(scene.camera);
+      for (const std::string& assignment : camera_overrides) apply_override(*document, assignment);
+      const std::string source = scene.camera_source;
+      scene.camera = read_camera(root.child("camera"));
+      scene.camera.aspect_ratio = aspect_ratio;
+      scene.camera_source = source;
+    }
     // A glTF camera carries the aspect ratio it was framed for (Blender's
     // render size); keep it so the framing is exactly the exporter's.
-    if (scene.camera.aspect_ratio && !size_given)
+    if (chosen_file_camera >= 0 && scene.camera.aspect_ratio && !size_given)
       scene.render.height = std::max(1, int(std::lround(float(scene.render.width) / *scene.camera.aspect_ratio)));
-  } else {
-    scene.camera = frame_objects(scene.objects, 40.0f, float(scene.render.width) / float(scene.render.height));
   }
+  if (!scene.file_cameras.empty() && (scene.file_cameras.size() > 1 || chosen_file_camera < 0)) {
+    std::string message = "the imported cameras";
+    for (size_t c = 0; c < scene.file_cameras.size(); ++c) message += " " + camera_label(scene.file_cameras[c], c);
+    message += chosen_file_camera >= 0 ? "; using " + camera_label(scene.file_cameras[chosen_file_camera], chosen_file_camera)
+                                       : "; using the scene's own camera";
+    if (scene.camera_source == "automatic") message = "the imported cameras are not used: the camera is the automatic one";
+    files.warnings.push_back({"unused cameras", message + " (choose with --camera NAME|INDEX|auto)"});
+  }
+  // Without lights of its own a scene gets the default rig, placed relative to the camera.
+  if (scene.lights.empty()) scene.lights = default_lights(scene.camera);
+  // One warning per kind.
+  for (SceneWarning& warning : files.warnings)
+    if (std::none_of(scene.warnings.begin(), scene.warnings.end(),
+                     [&](const SceneWarning& w) { return w.kind == warning.kind; }))
+      scene.warnings.push_back(std::move(warning));
+  scene.clips = std::move(files.clips);
   root.accept("animation");  // read by read_animation above
   root.finish();
   return scene;
+}
+
+std::optional<CameraDesc> fit_shot_camera(const JsonDocument& base, const std::vector<std::string>& overrides,
+                                          const std::vector<int>& frames) {
+  std::vector<FramingPoints> points;
+  float aspect = 1.0f;
+  float fov = 40.0f;
+  for (const int frame : frames) {
+    SceneLoadOptions options;
+    options.frame = double(frame);
+    const SceneDesc scene = load_scene_document(std::make_shared<JsonDocument>(base), overrides, options);
+    if (scene.camera_source != "automatic") return std::nullopt;
+    add_framing_points(scene.objects, points);
+    aspect = float(scene.render.width) / float(scene.render.height);
+  }
+  if (frames.empty()) return std::nullopt;
+  return fit_camera(points, fov, aspect);
 }
 
 std::shared_ptr<JsonDocument> read_scene_document(const fs::path& file) {
@@ -481,8 +765,11 @@ SceneDesc load_demo_scene(const std::vector<std::string>& overrides) {
 Animation read_scene_animation(const JsonDocument& base, const std::vector<std::string>& overrides) {
   const ScopedFileConfinement confinement(base.confined_folder());
   auto document = std::make_shared<JsonDocument>(base);
-  if (document->root().is_object() && !document->root().contains("render")) document->root()["render"] = Json::object();
-  for (const std::string& assignment : overrides) apply_override(*document, assignment);
+  std::vector<std::string> scene_overrides;
+  for (const std::string& assignment : overrides)
+    if (!is_camera_key(assignment)) scene_overrides.push_back(assignment);
+  add_blocks_for_overrides(*document, scene_overrides);
+  for (const std::string& assignment : scene_overrides) apply_override(*document, assignment);
   Animation animation = read_animation(document);
   const Json& root = document->root();
   if (animation.declared && root["animation"].contains("frames")) return animation;
@@ -494,16 +781,27 @@ Animation read_scene_animation(const JsonDocument& base, const std::vector<std::
       for (const Json& value : root["import"])
         if (value.is_string()) imports.push_back(value.get<std::string>());
   }
-  double duration = 0.0;
+  // The span of the clips that play, of every imported glTF file with an animation.
+  bool any = false;
+  double start = 0.0, end = 0.0;
   for (const std::string& path : imports) {
     const fs::path file = document->resolve_file(path, document->locate(JsonPointer("/import")));
     std::error_code error;
     if (!is_gltf(file) || !fs::exists(file, error)) continue;  // the scene load reports it
     const std::shared_ptr<const ImportedScene> imported =
         import_cache().get(file, document->locate(JsonPointer("/import")));
-    if (imported->animation) duration = std::max(duration, imported->animation->duration());
+    if (!imported->animation || imported->animation->clips().empty()) continue;
+    std::vector<SceneWarning> unused;
+    const int clip = chosen_clip(*imported->animation, animation.clip, file.string(), unused);
+    start = any ? std::min(start, imported->animation->start(clip)) : imported->animation->start(clip);
+    end = any ? std::max(end, imported->animation->end(clip)) : imported->animation->end(clip);
+    any = true;
   }
-  if (duration > 0.0) animation.last_frame = animation.first_frame + int(std::lround(duration * animation.fps));
+  // Frame f is time f/fps: the keys span frames round(start·fps) … round(end·fps).
+  if (any) {
+    animation.first_frame = int(std::lround(start * animation.fps));
+    animation.last_frame = std::max(animation.first_frame, int(std::lround(end * animation.fps)));
+  }
   return animation;
 }
 

@@ -72,7 +72,8 @@ std::vector<Row> scene_rows() {
       D("render.filter", "Pixel filter, tent or box, sampled by importance so every sample has weight 1."),
       D("render.filter_radius", "The pixel filter's half-width in pixels.").slider(0.05, 4, 0.05),
       // camera
-      D("camera", "The camera; without it an imported glTF camera, or one framing every object.").type("object"),
+      D("camera", "The camera: an object, or an imported file's camera by name or index, or \"auto\"; without it "
+                  "the first file camera, else the automatic framing.").type("object"),
       D("camera.type", "Perspective or orthographic projection."),
       D("camera.fov", "Perspective: the vertical field of view in degrees.").slider(5, 120, 0.5),
       D("camera.height", "Orthographic: the visible world height; the width follows the image's aspect.")
@@ -116,6 +117,8 @@ std::vector<Row> scene_rows() {
       D("animation.fps", "Frames per second: the video's rate and the rate glTF animations are sampled at.")
           .slider(1, 60, 1),
       D("animation.sample_pattern", "fixed: the same sample positions every frame; per_frame: the frame seeds them too."),
+      D("animation.clip", "Which animation of an imported glTF plays: its name, its index, or \"all\"; by default all "
+                          "of them if they move different nodes, else the first.").type("json"),
       D("animation.tracks[].path", "The --set path the track animates, e.g. objects.0.transform.rotate."),
       D("animation.tracks[].interpolation", "Between keys: linear, step or smooth."),
       D("animation.tracks[].keys", "[[frame, value], …] with frames increasing.").type("json"),

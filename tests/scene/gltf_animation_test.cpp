@@ -1,4 +1,4 @@
-// glTF node animation sampled at the scene's frame rate, frame 1 = time 0:
+// glTF node animation sampled at the scene's frame rate, frame f = time f/fps:
 // a file written here with LINEAR, STEP and CUBICSPLINE channels, and every
 // expected transform worked out by hand from the glTF 2.0 specification
 // (Appendix C).
@@ -76,58 +76,58 @@ const ObjectDesc& object_named(const SceneDesc& scene, const std::string& name) 
 
 TEST(GltfAnimation, LinearTranslationAtTheFrameRate) {
   const fs::path file = write_animated_file();
-  // 24 fps, frame 1 = 0 s: frame 7 = 0.25 s, frame 13 = 0.5 s, frame 25 = 1 s.
-  EXPECT_NEAR(object_named(scene_at(file, 1), "mover").transform(0, 3), 0.0f, 1e-6f);
-  EXPECT_NEAR(object_named(scene_at(file, 7), "mover").transform(0, 3), 0.5f, 1e-6f);
-  EXPECT_NEAR(object_named(scene_at(file, 13), "mover").transform(0, 3), 1.0f, 1e-6f);
-  EXPECT_NEAR(object_named(scene_at(file, 25), "mover").transform(0, 3), 2.0f, 1e-6f);
+  // 24 fps, frame f = f/24 s: frame 6 = 0.25 s, frame 12 = 0.5 s, frame 24 = 1 s.
+  EXPECT_NEAR(object_named(scene_at(file, 0), "mover").transform(0, 3), 0.0f, 1e-6f);
+  EXPECT_NEAR(object_named(scene_at(file, 6), "mover").transform(0, 3), 0.5f, 1e-6f);
+  EXPECT_NEAR(object_named(scene_at(file, 12), "mover").transform(0, 3), 1.0f, 1e-6f);
+  EXPECT_NEAR(object_named(scene_at(file, 24), "mover").transform(0, 3), 2.0f, 1e-6f);
   // After the last key the last value holds.
   EXPECT_NEAR(object_named(scene_at(file, 60), "mover").transform(0, 3), 2.0f, 1e-6f);
 }
 
 TEST(GltfAnimation, StepScaleSwitchesAtItsKey) {
   const fs::path file = write_animated_file();
-  EXPECT_NEAR(object_named(scene_at(file, 12), "mover").transform(1, 1), 1.0f, 1e-6f);  // 11/24 s < 0.5 s
-  EXPECT_NEAR(object_named(scene_at(file, 13), "mover").transform(1, 1), 3.0f, 1e-6f);  // 0.5 s
-  EXPECT_NEAR(object_named(scene_at(file, 20), "mover").transform(0, 0), 3.0f, 1e-6f);
+  EXPECT_NEAR(object_named(scene_at(file, 11), "mover").transform(1, 1), 1.0f, 1e-6f);  // 11/24 s < 0.5 s
+  EXPECT_NEAR(object_named(scene_at(file, 12), "mover").transform(1, 1), 3.0f, 1e-6f);  // 0.5 s
+  EXPECT_NEAR(object_named(scene_at(file, 19), "mover").transform(0, 0), 3.0f, 1e-6f);
 }
 
 TEST(GltfAnimation, CubicSplineRotationAndTangents) {
   const fs::path file = write_animated_file();
   // Zero tangents, s = ½: p = ½(identity) + ½(90° about Y), normalised: 45° about Y.
-  const Mat4f m = object_named(scene_at(file, 13), "spinner").transform;
+  const Mat4f m = object_named(scene_at(file, 12), "spinner").transform;
   EXPECT_NEAR(m(0, 0), float(kS), 1e-5f);
   EXPECT_NEAR(m(0, 2), float(kS), 1e-5f);
   EXPECT_NEAR(m(2, 0), -float(kS), 1e-5f);
   // Translation: t_d·(s³ − 2s² + s)·b_0 with t_d = 1, s = ½, b_0 = (1, 0, 0): x = 0.125.
   EXPECT_NEAR(m(0, 3), 0.125f, 1e-6f);
   // At s = ¼: (1/64 − 2/16 + 1/4) = 0.140625.
-  EXPECT_NEAR(object_named(scene_at(file, 7), "spinner").transform(0, 3), 0.140625f, 1e-6f);
+  EXPECT_NEAR(object_named(scene_at(file, 6), "spinner").transform(0, 3), 0.140625f, 1e-6f);
   // At the keys: the key values.
-  EXPECT_NEAR(object_named(scene_at(file, 25), "spinner").transform(0, 2), 1.0f, 1e-5f);
-  EXPECT_NEAR(object_named(scene_at(file, 25), "spinner").transform(0, 3), 0.0f, 1e-6f);
+  EXPECT_NEAR(object_named(scene_at(file, 24), "spinner").transform(0, 2), 1.0f, 1e-5f);
+  EXPECT_NEAR(object_named(scene_at(file, 24), "spinner").transform(0, 3), 0.0f, 1e-6f);
 }
 
 TEST(GltfAnimation, CamerasFollowTheirNodes) {
   const fs::path file = write_animated_file();
-  EXPECT_NEAR(scene_at(file, 1).camera.position.z(), 5.0f, 1e-5f);
-  EXPECT_NEAR(scene_at(file, 25).camera.position.z(), 7.5f, 1e-5f);  // 1 s of 2
-  ASSERT_TRUE(scene_at(file, 49).camera.camera_to_world.has_value());
-  EXPECT_NEAR((*scene_at(file, 49).camera.camera_to_world)(2, 3), 10.0f, 1e-5f);
+  EXPECT_NEAR(scene_at(file, 0).camera.position.z(), 5.0f, 1e-5f);
+  EXPECT_NEAR(scene_at(file, 24).camera.position.z(), 7.5f, 1e-5f);  // 1 s of 2
+  ASSERT_TRUE(scene_at(file, 48).camera.camera_to_world.has_value());
+  EXPECT_NEAR((*scene_at(file, 48).camera.camera_to_world)(2, 3), 10.0f, 1e-5f);
 }
 
 TEST(GltfAnimation, FrameRateAndRangeComeFromTheScene) {
   const fs::path file = write_animated_file();
-  // The glTF lasts 2 s: at 24 fps frames 1–49.
+  // The keys span 0–2 s: at 24 fps frames 0–48.
   const Animation range = read_scene_animation(*read_scene_document(file));
-  EXPECT_EQ(range.first_frame, 1);
-  EXPECT_EQ(range.last_frame, 49);
-  // A limner scene importing it at 12 fps: frame 7 is 0.5 s.
+  EXPECT_EQ(range.first_frame, 0);
+  EXPECT_EQ(range.last_frame, 48);
+  // A limner scene importing it at 12 fps: frame 6 is 0.5 s.
   const fs::path scene = file.parent_path() / "at12.json";
   std::ofstream(scene) << R"({"import": "animated.gltf", "animation": {"fps": 12}})";
   EXPECT_NEAR(object_named(load_scene_file(scene), "mover").transform(0, 3), 0.0f, 1e-6f);
-  EXPECT_NEAR(object_named(load_scene_document(read_scene_document(scene), {}, 7.0), "mover").transform(0, 3), 1.0f, 1e-6f);
-  EXPECT_EQ(read_scene_animation(*read_scene_document(scene)).last_frame, 25);
+  EXPECT_NEAR(object_named(load_scene_document(read_scene_document(scene), {}, 6.0), "mover").transform(0, 3), 1.0f, 1e-6f);
+  EXPECT_EQ(read_scene_animation(*read_scene_document(scene)).last_frame, 24);
 }
 
 TEST(GltfAnimation, SamplerSlerpsTheShorterArc) {

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <fstream>
 
 namespace limner {
@@ -197,6 +198,88 @@ TEST(MeshFileImport, MissingGarbageAndEmptyFilesAreBadInput) {
   expect_bad_input_naming(write(dir / "line.obj", "v 0 0 0\nv 1 0 0\nl 1 2\n"));
   // A face whose corners coincide.
   expect_bad_input_naming(write(dir / "degenerate.obj", "v 1 1 1\nv 1 1 1\nv 1 1 1\nf 1 2 3\n"));
+}
+
+float total_area(const TriangleMesh& mesh) {
+  float area = 0.0f;
+  for (const Vec3i& tri : mesh.triangles)
+    area += 0.5f * (mesh.positions[tri[1]] - mesh.positions[tri[0]]).cross(mesh.positions[tri[2]] - mesh.positions[tri[0]]).norm();
+  return area;
+}
+
+// A 1 × 2 rectangle in the XY plane as one strip of 6 vertices (4 triangles),
+// and a second strip after a −1 restart: (0, 2), (1, 2), (0, 3) → 1 triangle.
+const char* kPlyStripHeader =
+    "ply\nformat %s 1.0\nelement vertex 9\nproperty float x\nproperty float y\nproperty float z\n"
+    "element tristrips 1\nproperty list int int vertex_indices\nend_header\n";
+const float kStripVertices[9][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0, 2, 0}, {1, 2, 0},
+                                    {0, 2, 0}, {1, 2, 0}, {0, 3, 0}};
+const int kStripIndices[] = {0, 1, 2, 3, 4, 5, -1, 6, 7, 8};
+
+void expect_strip_rectangle(const ImportedScene& scene) {
+  ASSERT_EQ(scene.objects.size(), 1u);
+  const TriangleMesh& mesh = *scene.objects[0].mesh;
+  ASSERT_EQ(mesh.triangle_count(), 5u);
+  // Alternate triangles are flipped back, so every face looks along +Z.
+  for (size_t t = 0; t < mesh.triangle_count(); ++t) expect_near(face_normal(mesh, t), Vec3f(0, 0, 1));
+  EXPECT_NEAR(total_area(mesh), 2.5f, 1e-5f);
+}
+
+TEST(MeshFileImport, AsciiPlyTriangleStripsWithRestart) {
+  const auto dir = test_directory();
+  char header[512];
+  std::snprintf(header, sizeof header, kPlyStripHeader, "ascii");
+  std::string text = header;
+  for (const auto& v : kStripVertices) text += std::to_string(v[0]) + " " + std::to_string(v[1]) + " " + std::to_string(v[2]) + "\n";
+  text += "10";
+  for (const int i : kStripIndices) text += " " + std::to_string(i);
+  text += "\n";
+  expect_strip_rectangle(import_mesh_file(write(dir / "strip.ply", text), SourceLocation{"test"}));
+}
+
+TEST(MeshFileImport, BinaryPlyTriangleStrips) {
+  const auto dir = test_directory();
+  char header[512];
+  std::snprintf(header, sizeof header, kPlyStripHeader, "binary_little_endian");
+  std::string bytes = header;
+  auto put = [&](const void* data, size_t size) { bytes.append(static_cast<const char*>(data), size); };
+  for (const auto& v : kStripVertices) put(v, sizeof v);  // x86 and ARM are little-endian, as the file says
+  const int32_t count = 10;
+  put(&count, 4);
+  for (const int i : kStripIndices) {
+    const int32_t index = i;
+    put(&index, 4);
+  }
+  expect_strip_rectangle(import_mesh_file(write(dir / "strip-binary.ply", bytes), SourceLocation{"test"}));
+}
+
+TEST(MeshFileImport, FarFewerTrianglesThanDeclaredFacesIsBadInput) {
+  const auto dir = test_directory();
+  // Ten two-corner "faces" (lines) and one triangle: 1 triangle of 11 faces declared.
+  std::string text = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  for (int i = 0; i < 10; ++i) text += "f 1 2\n";
+  text += "f 1 2 3\n";
+  try {
+    import_mesh_file(write(dir / "mostly-lines.obj", text), SourceLocation{"test"});
+    FAIL() << "expected an error";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.kind(), ErrorKind::BadInput);
+    EXPECT_NE(error.message().find("declares 11 faces but only 1 triangle"), std::string::npos) << error.message();
+  }
+}
+
+TEST(MeshFileImport, PolygonsAreTriangulatedAndLinesWarned) {
+  const auto dir = test_directory();
+  // A convex pentagon (area 1 + 0.25) and a line beside it.
+  const ImportedScene scene = import_mesh_file(
+      write(dir / "pentagon.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0.5 1.5 0\nv 0 1 0\nv 3 0 0\nv 4 0 0\nf 1 2 3 4 5\nl 6 7\n"),
+      SourceLocation{"test"});
+  ASSERT_EQ(scene.objects.size(), 1u);
+  const TriangleMesh& mesh = *scene.objects[0].mesh;
+  EXPECT_EQ(mesh.triangle_count(), 3u);
+  EXPECT_NEAR(total_area(mesh), 1.25f, 1e-5f);
+  ASSERT_EQ(scene.warnings.size(), 1u);
+  EXPECT_EQ(scene.warnings[0].kind, "point and line primitives");
 }
 
 }  // namespace

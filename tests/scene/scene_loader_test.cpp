@@ -58,16 +58,20 @@ TEST(SceneLoader, CameraAndLights) {
 
 TEST(SceneLoader, DefaultsFrameTheObjectAndAddLights) {
   const SceneDesc scene = scene_from_json(one_object(R"(, "transform": {"translate": [10, 0, 0]})"));
-  // A key light from above and an ambient fill.
-  ASSERT_EQ(scene.lights.size(), 2u);
+  // A key light from above, a fill and an ambient term.
+  ASSERT_EQ(scene.lights.size(), 3u);
   EXPECT_EQ(scene.lights[0].type, LightType::Directional);
   EXPECT_NEAR(scene.lights[0].direction.norm(), 1.0f, 1e-6f);
   EXPECT_LT(scene.lights[0].direction.y(), 0.0f);
-  EXPECT_EQ(scene.lights[1].type, LightType::Ambient);
-  // The automatic camera looks at the object's centre.
-  EXPECT_NEAR(scene.camera.look_at.x(), 10.0f, 1e-3f);
+  EXPECT_EQ(scene.lights[1].type, LightType::Directional);
+  EXPECT_EQ(scene.lights[2].type, LightType::Ambient);
+  // The automatic camera looks at the object (the cube's side is 1.5).
+  EXPECT_NEAR(scene.camera.look_at.x(), 10.0f, 0.2f);
+  EXPECT_EQ(scene.camera_source, "automatic");
   // Written out as JSON (as the preview server does), they are the same lights.
-  const SceneDesc written = scene_from_json(one_object("", ", \"lights\": " + default_lights_json().dump()));
+  const SceneDesc written =
+      scene_from_json(one_object(R"(, "transform": {"translate": [10, 0, 0]})",
+                                 ", \"lights\": " + default_lights_json(scene.camera).dump()));
   ASSERT_EQ(written.lights.size(), scene.lights.size());
   for (size_t i = 0; i < scene.lights.size(); ++i) {
     EXPECT_EQ(written.lights[i].type, scene.lights[i].type) << i;

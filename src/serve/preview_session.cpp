@@ -24,6 +24,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 namespace limner {
@@ -62,6 +63,16 @@ SourceLocation request_part(const std::string& part) {
   return where;
 }
 
+// The camera the scene in `file` renders with (its own, a file's or the
+// automatic one); absent when it does not load (the session reports why).
+std::optional<CameraDesc> camera_in_use(const fs::path& file) {
+  try {
+    return load_scene_document(read_scene_document(file)).camera;
+  } catch (const Error&) {
+    return std::nullopt;
+  }
+}
+
 // What the renderer uses when a scene does not say, written out so the page
 // can edit it; the pixels stay the same (tested):
 // - a watercolor style without `layers` paints two built-in layers;
@@ -69,10 +80,13 @@ SourceLocation request_part(const std::string& part) {
 //   is lit by the default lights;
 // - an object without a style is shaded by phong with its defaults: it gets a
 //   phong style, whose look the page can switch.
-OrderedJson with_editable_defaults(OrderedJson document) {
+//   The default lights are placed relative to the camera (`camera`, the one
+//   the scene as read uses; the default camera when absent).
+OrderedJson with_editable_defaults(OrderedJson document, const std::optional<CameraDesc>& camera = std::nullopt) {
   if (!document.is_object()) return document;
   const bool no_lights = !document.contains("lights") || (document["lights"].is_array() && document["lights"].empty());
-  if (no_lights && !document.contains("import")) document["lights"] = OrderedJson::parse(default_lights_json().dump());
+  if (no_lights && !document.contains("import"))
+    document["lights"] = OrderedJson::parse(default_lights_json(camera.value_or(CameraDesc())).dump());
   if (document.contains("objects") && document["objects"].is_array() &&
       (!document.contains("styles") || document["styles"].is_object())) {
     auto unstyled = [](const OrderedJson& object) { return object.is_object() && !object.contains("style"); };
@@ -107,7 +121,7 @@ PreviewSource preview_source_for_file(const fs::path& file) {
   if (json) {
     const std::string text = read_text(file);
     const OrderedJson original = OrderedJson::parse(text);
-    const OrderedJson editable = with_editable_defaults(original);
+    const OrderedJson editable = with_editable_defaults(original, camera_in_use(file));
     source.document_text = editable == original ? text : pretty(editable);
     if (editable != original) source.file_text = text;
   } else {
@@ -117,7 +131,7 @@ PreviewSource preview_source_for_file(const fs::path& file) {
     const std::string name = file.filename().string();
     if (scene.contains("import")) scene["import"] = name;
     if (scene.contains("objects")) scene["objects"][0]["mesh"] = name;
-    source.document_text = pretty(with_editable_defaults(scene));
+    source.document_text = pretty(with_editable_defaults(scene, camera_in_use(file)));
   }
   source.label = file.filename().string();
   source.folder = canonical_path(fs::absolute(file).parent_path());

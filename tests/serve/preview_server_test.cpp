@@ -669,7 +669,7 @@ TEST(PreviewSession, AMeshFileBecomesAnEditableSceneThatRendersTheSame) {
   const OrderedJson& document = description["document"];
   EXPECT_EQ(document["objects"][0]["mesh"], "pyramid.obj");
   ASSERT_TRUE(document["lights"].is_array());
-  EXPECT_EQ(document["lights"].size(), 2u);
+  EXPECT_EQ(document["lights"].size(), 3u);  // key, fill, ambient (docs/scene-format.md#lights)
   const std::string style = document["objects"][0]["style"].get<std::string>();
   EXPECT_EQ(document["styles"][style]["look"], "phong");
   bool light_listed = false, look_listed = false;
@@ -755,7 +755,9 @@ TEST(PreviewSession, AnEmptyLightListGetsTheDefaultLightsItRendersWith) {
   scene["lights"] = OrderedJson::array();
   std::ofstream(folder / "scene.json") << scene.dump();
   PreviewSession session(preview_source_for_file(folder / "scene.json"));
-  EXPECT_EQ(session.describe()["document"]["lights"], OrderedJson::parse(default_lights_json().dump()));
+  // The default rig, placed relative to the camera the scene renders with.
+  const CameraDesc camera = load_scene_file(folder / "scene.json").camera;
+  EXPECT_EQ(session.describe()["document"]["lights"], OrderedJson::parse(default_lights_json(camera).dump()));
   fs::remove_all(folder);
 }
 

@@ -182,18 +182,24 @@ void check_output_path(const std::filesystem::path& path, const SourceLocation& 
   ::unlink(probe.c_str());
 }
 
+std::vector<unsigned char> encode_image(ImageFormat format, const ImageBuffer& image,
+                                        const WriteOptions& options, const SourceLocation& where) {
+  switch (format) {
+    case ImageFormat::Png: return encode_png_file(image, options, where);
+    case ImageFormat::Jpeg: return encode_jpeg_file(image, options, where);
+    case ImageFormat::Exr: return encode_exr_file(image, options, where);
+    case ImageFormat::Tiff: return encode_tiff_file(image, options, where);
+  }
+  throw Error(ErrorKind::RenderFailure, where, "unknown image format");
+}
+
 void write_image(const std::filesystem::path& path, const ImageBuffer& image,
                  const WriteOptions& options) {
   const SourceLocation where{path.string(), 0, 0, {}};
-  std::vector<unsigned char> bytes;
-  const char* name = "";
-  switch (image_format_for(path, where)) {
-    case ImageFormat::Png: bytes = encode_png_file(image, options, where), name = "png"; break;
-    case ImageFormat::Jpeg: bytes = encode_jpeg_file(image, options, where), name = "jpeg"; break;
-    case ImageFormat::Exr: bytes = encode_exr_file(image, options, where), name = "openexr"; break;
-    case ImageFormat::Tiff: bytes = encode_tiff_file(image, options, where), name = "tiff"; break;
-  }
-  write_file_atomically(path, bytes, std::string(name) + " image");
+  const ImageFormat format = image_format_for(path, where);
+  static const char* const kNames[] = {"png", "jpeg", "openexr", "tiff"};
+  write_file_atomically(path, encode_image(format, image, options, where),
+                        std::string(kNames[int(format)]) + " image");
 }
 
 }  // namespace limner

@@ -32,6 +32,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace limner {
 
@@ -72,5 +73,10 @@ struct WriteOptions {
 // file at `path` is left untouched and no temporary file remains.
 void write_image(const std::filesystem::path& path, const ImageBuffer& image,
                  const WriteOptions& options = {});
+
+// The bytes write_image would write for `format`, without a file (what a
+// server sends). Throws RenderFailure at `where` as write_image does.
+std::vector<unsigned char> encode_image(ImageFormat format, const ImageBuffer& image,
+                                        const WriteOptions& options = {}, const SourceLocation& where = {});
 
 }  // namespace limner

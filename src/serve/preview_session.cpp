@@ -372,15 +372,12 @@ PreviewImage PreviewSession::render(uint64_t generation, int level, const std::s
   }
   if (aov) image = aov_display_image(image, *aov);
 
-  // The same writer (and so the same 8-bit pixels) as `limner render -o NAME.png`.
-  static std::atomic<uint64_t> counter{0};
-  const fs::path file = scratch_ / ("preview-" + std::to_string(counter.fetch_add(1)) + ".png");
+  // The same encoder (and so the same 8-bit pixels) as `limner render -o NAME.png`,
+  // in memory: a preview needs no file, nor its flush to the disk.
   WriteOptions write_options;
   write_options.background = snapshot->scene->render.background;
-  write_image(file, image, write_options);
-  PreviewImage result{read_text(file), generation, level, 0.0};
-  std::error_code error;
-  fs::remove(file, error);
+  const std::vector<unsigned char> png = encode_image(ImageFormat::Png, image, write_options);
+  PreviewImage result{std::string(png.begin(), png.end()), generation, level, 0.0};
   result.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
   const std::lock_guard<std::mutex> lock(state_mutex_);

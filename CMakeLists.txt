@@ -49,6 +49,7 @@ file(GLOB_RECURSE LIMNER_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/src/geometry/*.cpp
   ${CMAKE_SOURCE_DIR}/src/texture/*.cpp
   ${CMAKE_SOURCE_DIR}/src/pigment/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/lines/*.cpp
   ${CMAKE_SOURCE_DIR}/src/look/*.cpp
   ${CMAKE_SOURCE_DIR}/src/media/*.cpp
   ${CMAKE_SOURCE_DIR}/src/render/*.cpp

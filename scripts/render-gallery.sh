@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Renders every scene of the example galleries (examples/watercolor,
-# examples/painterly, examples/basics) to OUTDIR/<gallery>/<name>.png.
+# examples/painterly, examples/basics, examples/lines) to OUTDIR/<gallery>/<name>.png.
 # Usage: scripts/render-gallery.sh [LIMNER] [OUTDIR] [GALLERY...]
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -8,7 +8,7 @@ limner="${1:-$root/build/limner}"
 out="${2:-$root/out/gallery}"
 shift $(( $# > 2 ? 2 : $# ))
 galleries=("$@")
-[ ${#galleries[@]} -eq 0 ] && galleries=(basics watercolor painterly)
+[ ${#galleries[@]} -eq 0 ] && galleries=(basics watercolor painterly lines)
 for gallery in "${galleries[@]}"; do
   [ -d "$root/examples/$gallery" ] || continue
   mkdir -p "$out/$gallery"

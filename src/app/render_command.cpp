@@ -14,9 +14,11 @@
 #include "io/progress.h"
 #include "io/stale_temporaries.h"
 #include "io/video_encoder.h"
+#include "lines/svg_document.h"
 #include "look/surface_preparation.h"
 #include "render/render_mesh_cache.h"
 #include "render/renderer.h"
+#include "render/scene_lines.h"
 #include "scene/scene_loader.h"
 
 #include <tbb/global_control.h>
@@ -149,7 +151,17 @@ int report_interrupt(int signal, int rendered, size_t planned) {
   return 128 + signal;
 }
 
-int run_render(const RenderArguments& arguments) {
+// The checks check_output_path makes but the image format's, for an SVG output.
+void check_svg_output(const fs::path& path, const SourceLocation& where) {
+  if (path.extension() != ".svg") throw_input_error(where, "the SVG output must end in .svg");
+  std::error_code error;
+  if (fs::is_directory(path, error)) throw_input_error(where, "output path '" + path.string() + "' is a folder, not a file");
+  const fs::path folder = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+  if (!fs::is_directory(folder, error))
+    throw_input_error(where, "the folder '" + folder.string() + "' for output '" + path.string() + "' does not exist");
+}
+
+int run_render(const RenderArguments& arguments, const std::string& svg) {
   catch_interrupts();
   const auto job_start = std::chrono::steady_clock::now();
   const std::vector<std::string> extra = option_overrides(arguments);
@@ -160,6 +172,8 @@ int run_render(const RenderArguments& arguments) {
   const std::string output_text = arguments.output.empty() ? default_output(arguments.scene) : arguments.output;
   const SourceLocation output_where{"-o " + output_text};
   const bool video = is_video_path(output_text);
+  // -o NAME.svg: only the line drawing, no image.
+  const bool svg_only = fs::path(output_text).extension() == ".svg";
   const std::vector<std::string> aovs = split_list(arguments.aovs);
   check_look_name(arguments.look);
 
@@ -174,7 +188,16 @@ int run_render(const RenderArguments& arguments) {
     ffmpeg = require_ffmpeg(output_where);
   }
   const FramePathPattern pattern(video ? std::string("frame.png") : output_text, output_where);
-  if (!video) {
+  const SourceLocation svg_where{"--svg " + svg};
+  std::optional<FramePathPattern> svg_pattern;
+  if (!svg.empty()) {
+    if (svg_only) throw_input_error(svg_where, "-o already writes SVG; --svg is for an SVG beside an image");
+    if (video) throw_input_error(svg_where, "--svg writes one SVG per frame: render an image sequence, not a video");
+    svg_pattern.emplace(svg, svg_where);
+  }
+  if (svg_only && !aovs.empty())
+    throw_input_error(SourceLocation{"--aov " + arguments.aovs}, "an SVG holds only the lines: AOVs need -o NAME.exr");
+  if (!video && !svg_only) {
     const ImageFormat format = image_format_for(pattern.path_for(0), output_where);
     if (!aovs.empty() && format != ImageFormat::Exr)
       throw_input_error(SourceLocation{"--aov " + arguments.aovs}, "AOVs are written as layers of an OpenEXR file: use -o NAME.exr");
@@ -206,7 +229,11 @@ int run_render(const RenderArguments& arguments) {
     throw_input_error(output_where, "a sequence of " + std::to_string(frames.size()) +
                                         " frames needs the frame number in the output name: write it as a run of '#' "
                                         "(shot.####.png) or %04d");
+  if (svg_pattern && frames.size() > 1 && !svg_pattern->has_frame_number())
+    throw_input_error(svg_where, "a sequence writes one SVG per frame: put the frame number in its name (lines.####.svg)");
+  if (svg_pattern) check_svg_output(svg_pattern->path_for(frames.front()), svg_where);
   if (video) check_video_output_path(output_text, output_where);
+  else if (svg_only) check_svg_output(pattern.path_for(frames.front()), output_where);
   else check_output_path(pattern.path_for(frames.front()), output_where);
 
   std::unique_ptr<VideoFrameFolder> video_frames;
@@ -246,7 +273,13 @@ int run_render(const RenderArguments& arguments) {
 
     start = std::chrono::steady_clock::now();
     const RenderScene render_scene(scene, scene_options);
-    if (!aovs_checked) check_aov_names(render_scene, aovs, SourceLocation{"--aov " + arguments.aovs});
+    if (!aovs_checked) {
+      check_aov_names(render_scene, aovs, SourceLocation{"--aov " + arguments.aovs});
+      if ((svg_only || svg_pattern) && !scene_has_lines(render_scene))
+        throw_input_error(svg_only ? output_where : svg_where,
+                          "no style draws lines: give a style a \"lines\" object or render with --look lines "
+                          "(docs/lines.md)");
+    }
     aovs_checked = true;
     stats.prepare += seconds_since(start);
 
@@ -259,6 +292,19 @@ int run_render(const RenderArguments& arguments) {
     options.aovs = video ? std::vector<std::string>{} : aovs;
     options.on_progress = [&frame_progress](int64_t pixels) { frame_progress.advance(pixels); };
     options.cancelled = [] { return interrupt_signal() != 0; };
+    if (svg_only) {
+      start = std::chrono::steady_clock::now();
+      const LineDrawing drawing = draw_scene_lines(render_scene, render_scene.camera(), arguments.threads);
+      frame_progress.finish();
+      stats.render += seconds_since(start);
+      start = std::chrono::steady_clock::now();
+      write_svg(path, drawing);
+      stats.write += seconds_since(start);
+      ++stats.rendered;
+      if (!arguments.quiet && progress.mode() != ProgressMode::Bar)
+        std::cerr << "limner: wrote " << path.string() << ": " << drawing.strokes.size() << " strokes\n";
+      continue;
+    }
     RenderStats render_stats;
     start = std::chrono::steady_clock::now();
     std::optional<ImageBuffer> rendered;
@@ -279,6 +325,9 @@ int run_render(const RenderArguments& arguments) {
     write_options.metadata["limner:seed"] = std::to_string(settings.seed);
     write_options.metadata["limner:frame"] = std::to_string(frame);
     write_image(path, image, write_options);
+    // The same strokes render_image drew: line drawing is deterministic.
+    if (svg_pattern)
+      write_svg(svg_pattern->path_for(frame), draw_scene_lines(render_scene, render_scene.camera(), arguments.threads));
     stats.write += seconds_since(start);
     ++stats.rendered;
 
@@ -328,7 +377,13 @@ std::function<int()> add_render_command(CLI::App& app) {
                       "sRGB over the background, quality 90), .exr (linear, multi-layer with AOVs), .tif (16-bit\n"
                       "sRGB), .mp4 (H.264 video through ffmpeg). A failed write exits 1 and keeps the old file.\n"
                       "For a sequence each run of '#' is the frame number zero-padded to its length\n"
-                      "(shot.####.exr), as is printf's %04d. Default: SCENE-NAME.png in the current folder.");
+                      "(shot.####.exr), as is printf's %04d. Default: SCENE-NAME.png in the current folder.\n"
+                      ".svg writes only the line drawing (styles with \"lines\", or --look lines): docs/lines.md.");
+  auto svg = std::make_shared<std::string>();
+  command->add_option("--svg", *svg,
+                      "Also write the line drawing as SVG (paths in image coordinates, one group per object and\n"
+                      "line type), e.g. --svg lines.svg; for a sequence put the frame number in it (lines.####.svg).")
+      ->type_name("PATH");
   CLI::Option* frames = command->add_option("--frames", arguments->frames,
                       "Frames to render: 1-48, 1,3,5-9, 1001-1100x4 (every 4th). Default: the scene's first frame;\n"
                       "for a video, every frame of the scene's animation.frames.")
@@ -362,13 +417,16 @@ std::function<int()> add_render_command(CLI::App& app) {
       "  limner render shot.json --frames 1-48 -o frames/shot.####.png --skip-existing\n"
       "  limner render shot.json --frames 1001-1100 --chunk 10 --index 3 -o frames/shot.####.exr\n"
       "  limner render shot.json -o film.mp4\n"
+      "  limner render scene.json --look lines -o drawing.svg\n"
+      "  limner render scene.json -o shot.png --svg shot.svg\n"
       "Exit codes: 0 done, 2 bad input or usage (nothing written; retrying cannot help), 1 a failure while\n"
       "rendering (worth retrying), 130/143 stopped by SIGINT/SIGTERM (no partial file left).\n"
-      "Animation and sequences: docs/animation.md; render farms: docs/farm.md; bad input and signals: docs/reliability.md");
-  return [arguments, frames] {
+      "Animation and sequences: docs/animation.md; render farms: docs/farm.md; bad input and signals: docs/reliability.md\n"
+      "Lines and SVG: docs/lines.md");
+  return [arguments, frames, svg] {
     // --frames "" is an empty list (an error), not the default frame.
     arguments->frames_given = frames->count() > 0;
-    return run_render(*arguments);
+    return run_render(*arguments, *svg);
   };
 }
 

@@ -4,6 +4,8 @@
 #include "render/frame_passes.h"
 #include "render/light_sampling.h"
 #include "render/pixel_sampler.h"
+#include "render/scene_lines.h"
+#include "lines/stroke_raster.h"
 
 #include <tbb/blocked_range2d.h>
 #include <tbb/parallel_for.h>
@@ -47,6 +49,7 @@ struct FilmLayout {
   std::vector<std::string> channel_names;
   std::vector<AovRoute> routes;
   std::map<const Look*, int> look_aov_sizes;
+  int line_alpha_channel = -1, line_type_channel = -1;  // filled by the line layer after the tiles
 };
 
 FilmLayout make_film_layout(const RenderScene& scene, const std::vector<std::string>& aovs) {
@@ -72,6 +75,11 @@ FilmLayout make_film_layout(const RenderScene& scene, const std::vector<std::str
       found = true;
     }
     if (found) continue;
+    if (name == "lines.alpha" || name == "lines.type") {
+      (name == "lines.alpha" ? layout.line_alpha_channel : layout.line_type_channel) = int(layout.channel_names.size());
+      layout.channel_names.push_back(name);
+      continue;
+    }
     // A look's AOV: one film channel set shared by every look that provides it.
     const int first_channel = int(layout.channel_names.size());
     int components = 0;
@@ -119,6 +127,8 @@ std::vector<std::string> available_aov_names(const RenderScene& scene) {
     for (const AovChannel& channel : look->aov_channels())
       if (std::find(names.begin(), names.end(), channel.name) == names.end()) names.push_back(channel.name);
   for (const std::string& name : frame_pass_aov_names(scene)) names.push_back(name);
+  if (scene_has_lines(scene))
+    for (const AovChannel& channel : line_aov_channels()) names.push_back(channel.name);
   return names;
 }
 
@@ -331,6 +341,20 @@ ImageBuffer render_image(const RenderScene& scene, const RenderOptions& options,
   });
 
   ImageBuffer finished = finish_frame(std::move(film), plan, asked_channels);
+
+  // The line layer, on top of everything, after the image-space passes (docs/lines.md);
+  // not in a layer breakdown.
+  if (options.solo_layer < 0 && scene_has_lines(scene)) {
+    if (options.cancelled && options.cancelled()) throw RenderCancelled();
+    const LineDrawing drawing = draw_scene_lines(scene, camera, options.threads);
+    LineCompositeOptions composite_options;
+    composite_options.paper = settings.paper;
+    composite_options.alpha_channel = finished.channel_index("lines.alpha");
+    composite_options.type_channel = finished.channel_index("lines.type");
+    composite_options.threads = options.threads;
+    composite_line_drawing(drawing, finished, composite_options);
+  }
+
   if (stats) {
     stats->seconds = seconds_since(start);
     stats->camera_rays = camera_rays;

@@ -39,8 +39,9 @@ using D = Row;
 // The keys every style has, with its look's name in front.
 std::vector<Row> look_rows() {
   std::vector<Row> rows;
-  for (const char* look : {"phong", "watercolor", "painterly"})
-    rows.push_back(D(std::string(look) + ":look", "The look that paints the objects of this style: phong, watercolor or painterly."));
+  for (const char* look : {"phong", "watercolor", "painterly", "lines"})
+    rows.push_back(D(std::string(look) + ":look",
+                     "The look that paints the objects of this style: phong, watercolor, painterly or lines."));
   return rows;
 }
 
@@ -317,10 +318,66 @@ std::vector<Row> painterly_rows() {
   };
 }
 
+// docs/lines.md § Reference: the line layer any look can add, and the lines look.
+std::vector<Row> line_rows() {
+  std::vector<Row> rows = {
+      D("lines:fill", "The colour the lines look paints its objects with, under the lines."),
+      D("lines:fill_opacity", "The fill's opacity; 0 leaves the objects bare paper.").slider(0, 1, 0.01),
+  };
+  for (const std::string look : {"phong", "watercolor", "painterly", "lines"}) {
+    const std::string p = look + ":lines";
+    std::vector<Row> look_lines = {
+        D(p, "Feature lines drawn over this style's objects: silhouettes, creases, borders (docs/lines.md)."),
+        D(p + ".width", "Line width, in pixels or (width_unit object) as a fraction of the object's radius.")
+            .slider(0, 10, 0.05),
+        D(p + ".color", "The lines' colour."),
+        D(p + ".opacity", "The lines' opacity; 0 hides them.").slider(0, 1, 0.01),
+        D(p + ".width_unit", "pixels: widths in pixels; object: a fraction of the object's projected radius."),
+        D(p + ".crease_angle", "An edge whose faces turn by more than this many degrees is a crease.").slider(0, 180, 1),
+        D(p + ".color_from", "fixed: the colour given; surface: the colour of the painted surface, darkened."),
+        D(p + ".darken", "color_from surface: the surface's colour times this.").slider(0, 1, 0.01),
+        D(p + ".taper", "Each stroke thins to nothing over this many pixels at its ends.").slider(0, 100, 0.5),
+        D(p + ".depth", "Width × (object distance / point distance)^depth: nearer is thicker.").slider(0, 4, 0.05),
+        D(p + ".hidden", "Lines behind surfaces (quantitative invisibility above 0)."),
+        D(p + ".hidden.style", "none (not drawn), dashed or faint."),
+        D(p + ".hidden.opacity", "Hidden lines' opacity, times the line's.").slider(0, 1, 0.01),
+        D(p + ".hidden.width", "Hidden lines' width, times the line's.").slider(0, 4, 0.05),
+        D(p + ".hidden.dash", "Dashed: dash length in pixels.").slider(0.5, 50, 0.5),
+        D(p + ".hidden.gap", "Dashed: gap length in pixels.").slider(0.5, 50, 0.5),
+        D(p + ".wobble", "Strokes move sideways by noise fixed to the surface, so it does not swim."),
+        D(p + ".wobble.amplitude", "How far, in pixels.").slider(0, 10, 0.1),
+        D(p + ".wobble.scale", "The noise's feature size in object units.").slider(0.01, 2, 0.01),
+        D(p + ".overdraw", "Sketchy overdraw: extra passes of each stroke, each with its own wobble."),
+        D(p + ".overdraw.passes", "Extra passes.").slider(0, 8, 1),
+        D(p + ".overdraw.offset", "How far each pass strays, in pixels.").slider(0, 10, 0.1),
+    };
+    const std::pair<const char*, const char*> types[] = {
+        {"silhouette", "contours where N·V = 0 and edges between front and back faces."},
+        {"crease", "edges sharper than crease_angle, and hard edges (split normals)."},
+        {"border", "open mesh boundaries."},
+        {"intersection", "where this object's surface crosses another object's."},
+    };
+    for (const auto& [type, what] : types) {
+      const std::string t = p + "." + type;
+      look_lines.push_back(D(t, std::string("This line type's own style: ") + what));
+      look_lines.push_back(D(t + ".enabled", "Draw this line type."));
+      look_lines.push_back(D(t + ".width", "This type's width (default: the lines' width).").slider(0, 10, 0.05));
+      look_lines.push_back(D(t + ".color", "This type's colour (default: the lines' colour)."));
+      look_lines.push_back(D(t + ".opacity", "This type's opacity (default: the lines' opacity).").slider(0, 1, 0.01));
+    }
+    look_lines.push_back(D(p + ".paint", "Watercolor: the line's pigment, glazed by Kubelka–Munk over the finished painting.")
+                             .type("paint", "\"burnt_umber\""));
+    look_lines.push_back(
+        D(p + ".thickness", "Watercolor: the glaze's paint thickness where a line covers a pixel.").slider(0, 4, 0.01));
+    for (Row& row : look_lines) rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
 const std::map<std::string, ParameterDescription, std::less<>>& table() {
   static const std::map<std::string, ParameterDescription, std::less<>> rows = [] {
     std::map<std::string, ParameterDescription, std::less<>> map;
-    for (auto* make : {&look_rows, &scene_rows, &phong_rows, &watercolor_rows, &painterly_rows})
+    for (auto* make : {&look_rows, &scene_rows, &phong_rows, &watercolor_rows, &painterly_rows, &line_rows})
       for (Row& row : make()) map.emplace(std::move(row.pattern), std::move(row.value));
     return map;
   }();

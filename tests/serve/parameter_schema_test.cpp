@@ -282,8 +282,9 @@ TEST(ParameterSchema, KindSwitchingChoicesNameTheKeysEveryKindAccepts) {
   const Json* look = entry_at(schema, "/styles/porcelain/look");
   ASSERT_NE(look, nullptr);
   ASSERT_TRUE(look->value("switches_kind", false));
-  // phong's colours, watercolor's layers and painterly's strokes have nothing in common.
-  EXPECT_EQ(strings_of((*look)["common_keys"]), std::vector<std::string>{"look"});
+  // phong's colours, watercolor's layers and painterly's strokes have nothing in common but
+  // the line layer every look can draw (docs/lines.md).
+  EXPECT_EQ(strings_of((*look)["common_keys"]), (std::vector<std::string>{"lines", "look"}));
   // Every light has a name, a colour, an intensity and shadows (docs/scene-format.md).
   const Json* type = entry_at(schema, "/lights/0/type");
   ASSERT_NE(type, nullptr);

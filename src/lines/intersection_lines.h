@@ -1,0 +1,44 @@
+// Intersection lines: where the surfaces of two objects cross. Every mesh
+// edge of each object is traced as a ray segment through the scene's BVH;
+// where it pierces another object's triangle, that point lies on the
+// intersection curve. Inside a crossing pair of triangles (one of each
+// object) the curve is a straight segment between the two such points on
+// the pair's edges, so segments join at the pierce points into chains.
+#pragma once
+
+#include "lines/feature_edges.h"
+#include "lines/feature_lines.h"
+
+#include <functional>
+#include <vector>
+
+namespace limner {
+
+struct IntersectionObject {
+  const TriangleMesh* mesh = nullptr;
+  const FeatureEdges* edges = nullptr;
+  Mat4f object_to_world = Mat4f::Identity();
+};
+
+struct SegmentHit {
+  int object = 0;
+  int triangle = 0;
+  Vec3f point = Vec3f::Zero();
+};
+
+// Every surface the world-space segment from `a` to `b` crosses, except those of `object`.
+using SegmentHits = std::function<void(int object, const Vec3f& a, const Vec3f& b, std::vector<SegmentHit>& hits)>;
+
+struct IntersectionChain {
+  int first = 0, second = 0;  // the two objects, first < second
+  LineChain chain;            // world space; normals point toward `toward_eye` of each point
+};
+
+// `draws[i]`: whether object i's lines include intersections (a curve is
+// found when either object draws them). `toward_eye(p)` gives the unit
+// direction from a world point to the eye, used as the visibility offset.
+std::vector<IntersectionChain> extract_intersection_lines(const std::vector<IntersectionObject>& objects,
+                                                          const std::vector<bool>& draws, const SegmentHits& hits,
+                                                          const std::function<Vec3f(const Vec3f&)>& toward_eye);
+
+}  // namespace limner

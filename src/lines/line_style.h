@@ -1,0 +1,68 @@
+// How a look draws its feature lines: one style per line type (on or off,
+// width, colour, opacity), what to do with hidden lines, and the stroke
+// effects (taper, depth, wobble anchored to the surface, sketchy overdraw).
+// Read from a style's `lines` object (docs/lines.md) by read_line_style.
+#pragma once
+
+#include "core/color.h"
+#include "core/parameters.h"
+#include "lines/line_type.h"
+#include "pigment/paint.h"
+
+#include <array>
+
+namespace limner {
+
+class PaintLibrary;
+
+enum class WidthUnit { Pixels, Object };       // pixels, or a fraction of the object's projected radius
+enum class LineColorSource { Fixed, Surface }; // the given colour, or the surface beneath made darker
+enum class HiddenLines { None, Dashed, Faint };
+// Over watercolor the line is a Kubelka–Munk glaze on the finished pixel; over
+// the other looks an alpha blend (docs/lines.md § Compositing).
+enum class LineCompositing { Blend, KubelkaMunk };
+
+struct LineTypeStyle {
+  bool enabled = true;
+  float width = 1.5f;  // in `width_unit`s
+  Rgb color = Rgb(0.02f, 0.02f, 0.025f);
+  float opacity = 1.0f;
+};
+
+struct LineStyle {
+  std::array<LineTypeStyle, kLineTypeCount> types;
+  float crease_angle_degrees = 40.0f;  // dihedral angle above which an edge is a crease
+  WidthUnit width_unit = WidthUnit::Pixels;
+  LineColorSource color_source = LineColorSource::Fixed;
+  float darken = 0.35f;                // Surface colours: the surface's colour × this
+  // Thickness along the stroke.
+  float taper = 0.0f;                  // pixels over which each end thins to nothing
+  float depth = 0.0f;                  // width × (object distance / point distance)^depth
+  // Hidden lines (quantitative invisibility > 0).
+  HiddenLines hidden = HiddenLines::None;
+  float hidden_opacity = 0.35f;        // dashed and faint: opacity × this
+  float hidden_width = 0.75f;          // width × this
+  float dash = 6.0f, gap = 4.0f;       // dashed: dash and gap lengths in pixels
+  // Wobble: the stroke moves sideways by amplitude × noise(object-space point / scale).
+  float wobble = 0.0f;                 // pixels
+  float wobble_scale = 0.2f;           // object units
+  // Sketchy overdraw: extra passes, each wobbled by its own noise.
+  int overdraw = 0;
+  float overdraw_offset = 1.0f;        // pixels
+  LineCompositing compositing = LineCompositing::Blend;
+  Paint paint;                         // Kubelka–Munk: the line's pigment
+  float thickness = 1.0f;              // Kubelka–Munk: the paint thickness of a fully covered pixel
+
+  const LineTypeStyle& of(LineType type) const { return types[int(type) - 1]; }
+  bool any_enabled() const {
+    for (const LineTypeStyle& style : types)
+      if (style.enabled && style.opacity > 0.0f && style.width > 0.0f) return true;
+    return false;
+  }
+};
+
+// Reads a `lines` object (every key optional). `paints` resolves `paint`,
+// which only Kubelka–Munk compositing uses; without it `paint` is not a key.
+LineStyle read_line_style(const Parameters& params, LineCompositing compositing, const PaintLibrary* paints);
+
+}  // namespace limner

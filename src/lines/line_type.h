@@ -1,0 +1,23 @@
+// The kinds of feature line limner extracts from the traced mesh. The
+// numbers are what the `lines.type` AOV stores (0 = no line).
+#pragma once
+
+#include <array>
+#include <string>
+
+namespace limner {
+
+enum class LineType : int {
+  Silhouette = 1,  // where N·V = 0 on the smooth (interpolated-normal) surface, or between a front and a back face
+  Crease = 2,      // dihedral angle above the threshold, or split normals (hard edges)
+  Border = 3,      // an open mesh boundary: an edge with one triangle
+  Intersection = 4,  // where the surfaces of two objects cross
+};
+
+inline constexpr int kLineTypeCount = 4;
+inline constexpr std::array<const char*, kLineTypeCount> kLineTypeNames = {"silhouette", "crease", "border",
+                                                                           "intersection"};
+
+inline const char* line_type_name(LineType type) { return kLineTypeNames[int(type) - 1]; }
+
+}  // namespace limner

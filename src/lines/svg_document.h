@@ -1,0 +1,27 @@
+// The line drawing as SVG 1.1: the visible (and styled hidden) strokes as
+// paths in film coordinates, one group per object and line type
+// (id "OBJECT.TYPE", class the type), stroke colour, width (the stroke's
+// mean width: SVG strokes have one width) and opacity; optionally each
+// object's closed silhouettes as filled regions under its lines.
+#pragma once
+
+#include "lines/stroke.h"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace limner {
+
+struct SvgOptions {
+  bool fills = false;                 // closed silhouette strokes also as filled regions
+  Rgb fill_color = Rgb(0.9f, 0.9f, 0.9f);
+  std::optional<Rgb> background;      // a rectangle behind everything (the paper)
+};
+
+std::string svg_document(const LineDrawing& drawing, const SvgOptions& options = {});
+
+// Writes svg_document atomically (a failure leaves no file, ErrorKind::RenderFailure).
+void write_svg(const std::filesystem::path& path, const LineDrawing& drawing, const SvgOptions& options = {});
+
+}  // namespace limner

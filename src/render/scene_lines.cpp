@@ -1,0 +1,191 @@
+#include "render/scene_lines.h"
+
+#include "lines/feature_edges.h"
+#include "lines/feature_lines.h"
+#include "lines/intersection_lines.h"
+#include "lines/line_visibility.h"
+#include "lines/stroke_builder.h"
+#include "look/lined_look.h"
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <map>
+
+namespace limner {
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The camera as the line layer needs it, read off two of its rays (the centre
+// pixel's and its right neighbour's): orthographic rays share a direction.
+FilmProjection film_projection(const Camera& camera) {
+  const float cx = 0.5f * float(camera.width()), cy = 0.5f * float(camera.height());
+  const Ray center = camera.generate_ray(cx, cy), right = camera.generate_ray(cx + 1.0f, cy);
+  FilmProjection film;
+  film.project = [&camera](const Vec3f& p) { return camera.project(p); };
+  film.eye = center.origin;
+  film.direction = center.direction;
+  film.orthographic = (right.direction - center.direction).squaredNorm() < 1e-14f;
+  film.pixel_size = (right.origin - center.origin).norm();
+  film.footprint_per_distance = (right.direction / right.direction.dot(center.direction) - center.direction).norm();
+  return film;
+}
+
+// The object's size and distance, for widths as a fraction of the object and by depth.
+StrokeContext stroke_context(const RenderObject& object, int index, const FilmProjection& camera) {
+  Vec3f lower, upper;
+  object.prepared.render_mesh->bounds(lower, upper);
+  const Vec3f center = transform_point(object.object_to_world, 0.5f * (lower + upper));
+  const float radius =
+      0.5f * (transform_point(object.object_to_world, upper) - transform_point(object.object_to_world, lower)).norm();
+  StrokeContext context;
+  context.object = index;
+  context.object_distance = camera.orthographic ? std::max(1e-6f, (center - camera.eye).dot(camera.direction))
+                                                : std::max(1e-6f, (center - camera.eye).norm());
+  context.object_radius_pixels = radius / camera.footprint(context.object_distance);
+  return context;
+}
+
+bool draws_intersections(const RenderObject& object) {
+  const LineStyle* style = line_style_of(object.look);
+  return style && style->of(LineType::Intersection).enabled;
+}
+
+}  // namespace
+
+std::vector<AovChannel> line_aov_channels() {
+  return {{"lines.alpha", AovChannel::Kind::Scalar}, {"lines.type", AovChannel::Kind::Scalar}};
+}
+
+bool scene_has_lines(const RenderScene& scene) {
+  for (const RenderObject& object : scene.objects())
+    if (line_style_of(object.look)) return true;
+  return false;
+}
+
+LineDrawing draw_scene_lines(const RenderScene& scene, const Camera& camera, int threads, LineDrawingStats* stats) {
+  LineDrawing drawing;
+  drawing.width = camera.width();
+  drawing.height = camera.height();
+  for (const RenderObject& object : scene.objects()) drawing.object_names.push_back(object.prepared.desc->name);
+  const FilmProjection film = film_projection(camera);
+  const EmbreeScene& embree = scene.embree();
+  const float scale = scene.scene_scale();
+  std::atomic<uint64_t> rays{0};
+  const SurfaceCounter count_surfaces = [&](const Vec3f& origin, const Vec3f& target, int max) {
+    Vec3f direction = target - origin;
+    const float length = direction.norm();
+    if (!(length > 0.0f)) return 0;
+    direction /= length;
+    int count = 0;
+    float t_near = 0.0f;
+    while (count < max) {
+      rays.fetch_add(1, std::memory_order_relaxed);
+      const RayHit hit = embree.intersect(origin, direction, t_near, length);
+      if (!hit.hit) break;
+      ++count;
+      t_near = hit.t + 1e-6f * scale + 1e-6f * hit.t;  // past this surface, toward the next
+    }
+    return count;
+  };
+
+  double extraction = 0.0, visibility = 0.0;
+  std::map<std::pair<const TriangleMesh*, float>, FeatureEdges> edges_of;
+  auto edges_for = [&](const TriangleMesh& mesh, float crease_angle) -> const FeatureEdges& {
+    const auto key = std::pair(&mesh, crease_angle);
+    auto found = edges_of.find(key);
+    if (found == edges_of.end()) found = edges_of.emplace(key, build_feature_edges(mesh, crease_angle)).first;
+    return found->second;
+  };
+  // Intersection curves between objects, drawn in the style of the first of the two that asks for them.
+  auto draw_intersections = [&] {
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<bool> draws;
+    std::vector<IntersectionObject> objects;
+    for (const RenderObject& object : scene.objects()) draws.push_back(draws_intersections(object));
+    if (scene.objects().size() < 2 || std::find(draws.begin(), draws.end(), true) == draws.end()) return;
+    for (const RenderObject& object : scene.objects()) {
+      const LineStyle* style = line_style_of(object.look);
+      const TriangleMesh& mesh = *object.prepared.render_mesh;
+      objects.push_back({&mesh, &edges_for(mesh, style ? style->crease_angle_degrees : 40.0f), object.object_to_world});
+    }
+    const SegmentHits hits = [&](int object, const Vec3f& a, const Vec3f& b, std::vector<SegmentHit>& out) {
+      Vec3f direction = b - a;
+      const float length = direction.norm();
+      if (!(length > 0.0f)) return;
+      direction /= length;
+      float t_near = 0.0f;
+      for (int k = 0; k < 16; ++k) {
+        rays.fetch_add(1, std::memory_order_relaxed);
+        const RayHit hit = embree.intersect(a, direction, t_near, length);
+        if (!hit.hit) break;
+        if (int(hit.instance) != object) out.push_back({int(hit.instance), int(hit.triangle), a + hit.t * direction});
+        t_near = hit.t + 1e-6f * scale + 1e-6f * hit.t;
+      }
+    };
+    const auto toward_eye = [&](const Vec3f& p) -> Vec3f {
+      return film.orthographic ? Vec3f(-film.direction) : Vec3f((film.eye - p).normalized());
+    };
+    const std::vector<IntersectionChain> chains = extract_intersection_lines(objects, draws, hits, toward_eye);
+    extraction += seconds_since(start);
+    for (const IntersectionChain& found : chains) {
+      const int owner = draws[size_t(found.first)] ? found.first : found.second;
+      const RenderObject& object = scene.objects()[size_t(owner)];
+      const std::vector<SampledChain> pieces =
+          sample_chain_visibility(found.chain, Mat4f::Identity(), film, count_surfaces, scale);
+      const StrokeContext context = stroke_context(object, owner, film);
+      for (const SampledChain& piece : pieces) build_strokes(piece, *line_style_of(object.look), context, drawing.strokes);
+    }
+  };
+  auto work = [&] {
+    for (size_t index = 0; index < scene.objects().size(); ++index) {
+      const RenderObject& object = scene.objects()[index];
+      const LineStyle* style = line_style_of(object.look);
+      if (!style) continue;
+      const TriangleMesh& mesh = *object.prepared.render_mesh;
+      auto start = std::chrono::steady_clock::now();
+      const FeatureEdges& edges = edges_for(mesh, style->crease_angle_degrees);
+      const Mat4f world_to_object = object.object_to_world.inverse();
+      LineView view;
+      view.eye = transform_point(world_to_object, film.eye);
+      view.orthographic = film.orthographic;
+      view.direction = transform_vector(world_to_object, film.direction);
+      view.mirrored = object.object_to_world.topLeftCorner<3, 3>().determinant() < 0.0f;
+      EnabledLineTypes enabled;
+      enabled.silhouette = style->of(LineType::Silhouette).enabled;
+      enabled.crease = style->of(LineType::Crease).enabled;
+      enabled.border = style->of(LineType::Border).enabled;
+      const std::vector<LineChain> chains = extract_feature_lines(mesh, edges, view, enabled);
+      extraction += seconds_since(start);
+
+      start = std::chrono::steady_clock::now();
+      std::vector<std::vector<SampledChain>> sampled(chains.size());
+      tbb::parallel_for(size_t(0), chains.size(), [&](size_t c) {
+        sampled[c] = sample_chain_visibility(chains[c], object.object_to_world, film, count_surfaces, scale);
+      });
+      visibility += seconds_since(start);
+
+      const StrokeContext context = stroke_context(object, int(index), film);
+      for (const std::vector<SampledChain>& pieces : sampled)
+        for (const SampledChain& piece : pieces) build_strokes(piece, *style, context, drawing.strokes);
+    }
+    draw_intersections();
+  };
+  if (threads > 0) tbb::task_arena(threads).execute(work);
+  else work();
+  if (stats) {
+    stats->extraction_seconds = extraction;
+    stats->visibility_seconds = visibility;
+    stats->visibility_rays = rays;
+  }
+  return drawing;
+}
+
+}  // namespace limner

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Renders every scene of the example galleries (examples/watercolor,
-# examples/painterly, examples/basics, examples/assets) to
+# examples/painterly, examples/basics, examples/assets, examples/lines) to
 # OUTDIR/<gallery>/<name>.png, and the asset gallery's models (docs/assets.md)
 # in each look with default settings at 960x540 to OUTDIR/assets/<model>-<look>.png.
 # Usage: scripts/render-gallery.sh [LIMNER] [OUTDIR] [GALLERY...]
@@ -10,7 +10,7 @@ limner="${1:-$root/build/limner}"
 out="${2:-$root/out/gallery}"
 shift $(( $# > 2 ? 2 : $# ))
 galleries=("$@")
-[ ${#galleries[@]} -eq 0 ] && galleries=(basics watercolor painterly assets)
+[ ${#galleries[@]} -eq 0 ] && galleries=(basics watercolor painterly assets lines)
 for gallery in "${galleries[@]}"; do
   [ -d "$root/examples/$gallery" ] || continue
   mkdir -p "$out/$gallery"

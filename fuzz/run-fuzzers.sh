@@ -11,7 +11,7 @@
 # target's remaining time; any other fails the run, with its report.
 #
 #   fuzz/run-fuzzers.sh BUILD SECONDS [TARGET...]      (TARGET: e.g. gltf_importer)
-# Longer runs: docs/reliability-testing.md.
+# Longer runs: docs/reliability.md.
 set -uo pipefail
 build=${1:?usage: fuzz/run-fuzzers.sh BUILD SECONDS [TARGET...]}
 seconds=${2:?usage: fuzz/run-fuzzers.sh BUILD SECONDS [TARGET...]}

@@ -6,7 +6,7 @@ namespace limner {
 LayerEffects read_layer_effects(const Parameters& p, const LayerEffects& fallback) {
   LayerEffects e = fallback;
   e.turbulence = p.get_float("turbulence", e.turbulence, 0.0f, 4.0f);
-  e.turbulence_scale = p.get_float("turbulence_scale", e.turbulence_scale, 1e-4f);
+  e.turbulence_scale = p.get_float("turbulence_scale", e.turbulence_scale, 0.0f);  // 0: the default
   e.granulation = p.get_float("granulation", e.granulation, 0.0f, 4.0f);
   e.edge_darkening = p.get_float("edge_darkening", e.edge_darkening, 0.0f, 8.0f);
   e.edge_width = p.get_float("edge_width", e.edge_width, 0.1f, 256.0f);

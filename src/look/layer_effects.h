@@ -10,7 +10,7 @@
 // A style's "effects" object sets them for all its layers, a layer's own
 // "effects" object overrides them key by key (a style's defaults are these,
 // but granulation 0.5: watercolor_parameters.cpp):
-//   {"turbulence": 0.25, "turbulence_scale": 0.6,
+//   {"turbulence": 0.25, "turbulence_scale": 0.44 (object sizes),
 //    "granulation": 1,
 //    "edge_darkening": 0.6, "edge_width": 3, "edge_threshold": 0.03,
 //    "dry_brush": 0, "dry_brush_threshold": 0.15,
@@ -26,11 +26,17 @@
 
 namespace limner {
 
+inline constexpr float kDefaultTurbulenceScale = 0.44f;          // object sizes
+inline constexpr float kDefaultAbsoluteTurbulenceScale = 0.6f;   // object units
+
 struct LayerEffects {
   // Density variation: thickness × (1 + turbulence·n), n low-frequency 3D
-  // Perlin noise in object space with features of turbulence_scale units.
+  // Perlin noise in object space with features of turbulence_scale, in the
+  // units of the layer's texture (issue 11: object sizes unless its texture
+  // says "units": "absolute"); 0 = the default, 0.44 object sizes or 0.6
+  // object units (the same on the built-in teapot).
   float turbulence = 0.25f;
-  float turbulence_scale = 0.6f;
+  float turbulence_scale = 0.0f;
   // Pigment in the paper's valleys: thickness × (1 + γ(1 − 2h)), h the paper
   // height in [0, 1], γ = granulation × the paint's granulation.
   float granulation = 1.0f;

@@ -107,10 +107,14 @@ void WatercolorLook::prepare(const PreparedObject& object) {
     if (layer.effects.turbulence <= 0.0f) continue;
     std::vector<float>& values = state->turbulence[i];
     values.resize(vertices.size());
+    // In the layer's texture units, like its other lengths.
+    const bool relative = layer.texture.units == LengthUnits::Relative;
+    const float given = layer.effects.turbulence_scale;
+    const float scale = given > 0.0f ? given * (relative ? size : 1.0f)
+                                     : (relative ? kDefaultTurbulenceScale * size : kDefaultAbsoluteTurbulenceScale);
     for (size_t v = 0; v < vertices.size(); ++v)
       values[v] = std::max(0.0f, 1.0f + layer.effects.turbulence *
-                                            turbulence_noise(vertices[v], layer.effects.turbulence_scale,
-                                                             layer.texture.source.noise.seed));
+                                            turbulence_noise(vertices[v], scale, layer.texture.source.noise.seed));
   }
   const std::vector<std::shared_ptr<const LicTexture>> built = state->surface->lic_textures(fast_keys);
   if (!fast_keys.empty()) state->longest_edge = longest_edges(state->surface->mesh());

@@ -447,7 +447,11 @@ Json default_lights_json(const CameraDesc& camera) {
   // In the camera's frame (x right, y up, z toward the viewer): a warm key
   // light from the upper left, a cool fill from the right, an ambient term.
   // For the default camera (at +Z, looking down −Z) these are world directions.
-  const Mat3f to_world = camera.to_world().topLeftCorner<3, 3>();
+  // A camera too far out for float arithmetic (refused later, with its place,
+  // by the render scene's coordinate check) gets the default camera's rig.
+  Mat3f to_world = camera.to_world().topLeftCorner<3, 3>();
+  if (!to_world.allFinite() || std::abs(to_world.determinant()) < 0.5f)
+    to_world = CameraDesc().to_world().topLeftCorner<3, 3>();
   auto direction = [&](const Vec3f& in_camera) {
     const Vec3f world = (to_world * in_camera.normalized()).normalized();
     return Json::array({world.x(), world.y(), world.z()});

@@ -234,7 +234,7 @@ std::vector<Row> watercolor_rows() {
   for (const std::string& prefix : {std::string("watercolor:effects."), layer + "effects."}) {
     rows.push_back(D(prefix + "turbulence", "Pigment density varying with object-space noise: thickness × (1 ± this).")
                        .slider(0, 1, 0.01));
-    rows.push_back(D(prefix + "turbulence_scale", "The turbulence noise's feature size, in object units.")
+    rows.push_back(D(prefix + "turbulence_scale", "The turbulence noise's feature size, in the layer texture's units: default 0.44 object sizes (0.6 with units absolute), also for 0.")
                        .slider(0.01, 4, 0.01));
     rows.push_back(D(prefix + "granulation", "Pigment settling in the paper's valleys, times the paint's granulation.")
                        .slider(0, 2, 0.01));

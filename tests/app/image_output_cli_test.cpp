@@ -36,6 +36,7 @@ class ImageOutputCli : public ::testing::Test {
   // A phong cube on a coloured background: quick to prepare, unlike the demo's watercolor teapot.
   std::string cube_scene() const {
     std::ofstream(folder_ / "cube.json") << R"({"render": {"spp": 1, "background": "#3366cc"},
+        "camera": {"position": [0, 0, 12], "look_at": [0, 0, 0]},
         "objects": [{"mesh": "builtin:cube", "style": "plain"}], "styles": {"plain": {"look": "phong"}}})";
     return at("cube.json");
   }

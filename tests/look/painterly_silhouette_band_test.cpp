@@ -61,7 +61,7 @@ TEST(PainterlySilhouetteBand, CubeAndGroundAtGrazingAnglesArePaintedEverywhere) 
 TEST(PainterlySilhouetteBand, ASphereKeepsItsRimAndANarrowBandBoundsIt) {
   auto bare_fraction = [](const std::string& band, float r_low, float r_high) {
     const std::string text = R"({
-      "render": {"width": 96, "height": 96, "spp": 1, "filter": "box", "filter_radius": 0.05},
+      "render": {"width": 96, "height": 96, "spp": 1, "filter": "box", "filter_radius": 0.05, "background_alpha": 0},
       "camera": {"type": "orthographic", "height": 2.4, "position": [0, 0, 5], "look_at": [0, 0, 0]},
       "lights": [{"type": "directional", "direction": [-1, -1, -1]}],
       "objects": [{"mesh": "builtin:sphere", "style": "paint"}],

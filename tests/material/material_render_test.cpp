@@ -29,7 +29,7 @@ std::string quad_scene(const fs::path& file, const std::string& style, bool back
                   {"name": "backdrop", "mesh": "builtin:cube", "style": "back",
                    "transform": {"translate": [0, 0, -3], "scale": [3, 3, 0.5]}}])";
   return R"({
-    "render": {"width": 64, "height": 64, "spp": 4, "filter": "box"},
+    "render": {"width": 64, "height": 64, "spp": 4, "filter": "box", "background_alpha": 0},
     "camera": {"type": "orthographic", "height": 2, "position": [0, 0, 5], "look_at": [0, 0, 0]},
     "lights": )" + lights + R"(,
     "objects": )" + objects + R"(,
@@ -120,7 +120,7 @@ TEST(MaterialRender, AlphaMaskHidesTheSurfaceInEveryLook) {
     // With a backdrop: exactly the backdrop, as if the quad were not there (ambient light casts no shadow).
     const ImageBuffer behind = render(quad_scene(masked, style, true, ambient));
     const std::string without = R"({
-      "render": {"width": 64, "height": 64, "spp": 4, "filter": "box"},
+      "render": {"width": 64, "height": 64, "spp": 4, "filter": "box", "background_alpha": 0},
       "camera": {"type": "orthographic", "height": 2, "position": [0, 0, 5], "look_at": [0, 0, 0]},
       "lights": )" + ambient + R"(,
       "objects": [{"name": "backdrop", "mesh": "builtin:cube", "style": "back",

@@ -540,9 +540,11 @@ TEST_F(PreviewServerTest, SceneFilesOutsideTheFolderAreNotRead) {
   }
   // A painterly brush image is a file too.
   OrderedJson edited = document();
-  edited["styles"]["oil"] = OrderedJson::parse(R"({"look": "painterly", "uv": {"projection": "spherical"}})");
-  edited["styles"]["oil"]["strokes"]["brushes"] = OrderedJson::array({"../brush.png"});
-  EXPECT_NE(post_scene(edited, 400)["error"].get<std::string>().find("outside"), std::string::npos);
+  // The object's own style becomes painterly (a style no object uses would be an error of its own).
+  const std::string style = edited["objects"][0]["style"].get<std::string>();
+  edited["styles"][style] = OrderedJson::parse(R"({"look": "painterly", "uv": {"projection": "spherical"}})");
+  edited["styles"][style]["strokes"]["brushes"] = OrderedJson::array({"../brush.png"});
+  EXPECT_NE(post_scene(edited, 400)["error"].get<std::string>().find("outside"), std::string::npos) << edited.dump();
   fs::remove(outside);
   EXPECT_EQ(get_json("/api/scene")["generation"], 1);
 }

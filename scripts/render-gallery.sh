@@ -22,8 +22,6 @@ for gallery in "${galleries[@]}"; do
   if [ "$gallery" = assets ]; then
     for model in helmet.gltf scan.ply bracket.obj; do
       for look in phong watercolor painterly; do
-        # Painterly needs UVs (or a projection) until meshes without them get a default one.
-        if [ "$look" = painterly ] && [ "$model" != helmet.gltf ]; then continue; fi
         echo "gallery: assets/${model%.*}-$look"
         "$limner" render "$root/examples/assets/$model" --look "$look" --size 960x540 \
           -o "$out/assets/${model%.*}-$look.png" --progress none --quiet

@@ -47,7 +47,7 @@ build-sanitize: configure-sanitize
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
 
 test-sanitize: build-sanitize
-	cd $(SANITIZE_BUILD) && $(SANITIZER_ENV) ctest --output-on-failure -j $(JOBS) -E 'ServeEndToEnd'
+	cd $(SANITIZE_BUILD) && $(SANITIZER_ENV) ctest --output-on-failure -j $(JOBS) --timeout 300 -E 'ServeEndToEnd'
 
 # Each fuzzer for FUZZ_SECONDS from the seed corpus (fuzz/make_seed_corpus.py),
 # printing its executions per second and total executions.

@@ -46,4 +46,13 @@ if(BLENDER_EXECUTABLE)
             --python ${CMAKE_SOURCE_DIR}/tests/blender/render_engine_test.py)
   set_tests_properties(Blender.RenderEngine PROPERTIES TIMEOUT 300
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+  foreach(test StyleProperties:style_properties_test RenderPasses:render_passes_test)
+    string(REPLACE ":" ";" parts ${test})
+    list(GET parts 0 name)
+    list(GET parts 1 script)
+    add_test(NAME Blender.${name}
+      COMMAND ${BLENDER_EXECUTABLE} -b --factory-startup -noaudio --python-exit-code 1
+              --python ${CMAKE_SOURCE_DIR}/tests/blender/${script}.py)
+    set_tests_properties(Blender.${name} PROPERTIES TIMEOUT 300 ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+  endforeach()
 endif()

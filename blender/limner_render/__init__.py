@@ -5,9 +5,12 @@ the meshes with their modifiers applied (subdivision surfaces at their render
 levels), the materials' Principled base colour and image textures, the
 camera, the lights and the frame go through Blender's own glTF exporter into
 a temporary .glb that a limner scene imports; the world colour is the paper,
-the render size and the look come from the Render properties. The combined
-image comes back into the render result through the Python module `limner`
-(built with limner: build/python, or installed with `cmake --install`).
+the render size and the look come from the Render properties, and each
+material's and object's limner panel (properties.py, panels.py) may give it
+a style of its own (styles.py). The combined image and the AOVs of the
+enabled passes (passes.py) come back into the render result through the
+Python module `limner` (built with limner: build/python, or installed with
+`cmake --install`).
 """
 
 bl_info = {
@@ -25,6 +28,11 @@ import tempfile
 
 import bpy
 
+from . import panels, passes, properties, styles
+
+# The groups generated from limner's schema at registration (properties.LookGroups), None before.
+GROUPS = None
+
 LOOKS = [
     ("watercolor", "Watercolor", "Kubelka-Munk washes (Lum & Ma 2001)"),
     ("painterly", "Painterly", "Brush-stroke layers (Pal 2004)"),
@@ -41,6 +49,11 @@ class LimnerSettings(bpy.types.PropertyGroup):
                                    description="Render threads; 0 = all cores (the image is the same for any count)")
     effects: bpy.props.BoolProperty(name="Paper and Media", default=True,
                                     description="The paper's grain and relief and the watercolor's media effects")
+    aovs: bpy.props.StringProperty(
+        name="AOV Passes", default="",
+        description="limner AOVs to add as render passes of their own names, comma-separated (lines.alpha, "
+                    "layer0.thickness, P, uv, objectid…; docs/rendering.md lists them); Depth, Normal, Vector and "
+                    "Object Index come from the View Layer's passes")
 
 
 def world_colour(scene):
@@ -72,19 +85,39 @@ def export_frame(scene, folder):
     return path
 
 
-def scene_description(scene, glb, width, height):
+def scene_description(depsgraph, glb, width, height):
     """The limner scene (a dict in docs/scene-format.md's format) that renders `glb` as Blender would frame it."""
+    scene = depsgraph.scene
     settings = scene.limner
     paper = hex_colour(world_colour(scene))
+    own_styles, assign, all_styled = styles.style_entries(depsgraph, GROUPS)
     description = {
         "render": {"width": width, "height": height, "spp": settings.spp, "paper": paper, "background": paper,
                    "effects": settings.effects},
-        "import": {"file": glb, "style": "blender"},
-        "styles": {"blender": {"look": settings.look}},
+        "import": {"file": glb},
+        "styles": own_styles,
     }
+    if not all_styled:  # the render's look for what no material or object style paints
+        description["styles"]["default"] = {"look": settings.look}
+    if assign:
+        description["assign"] = assign
     if scene.camera is not None:
         description["camera"] = scene.camera.name
     return description
+
+
+def render_size(scene):
+    scale = scene.render.resolution_percentage / 100.0
+    return int(scene.render.resolution_x * scale), int(scene.render.resolution_y * scale)
+
+
+def limner_scene(depsgraph, folder):
+    """The limner.Scene of the frame `depsgraph` shows, its glTF written into `folder` (kept while it renders)."""
+    import limner  # the module: build/python on PYTHONPATH, or installed
+    scene = depsgraph.scene
+    width, height = render_size(scene)
+    glb = export_frame(scene, folder)
+    return limner.Scene(scene_description(depsgraph, glb, width, height), directory=folder)
 
 
 class LimnerRenderEngine(bpy.types.RenderEngine):
@@ -93,28 +126,37 @@ class LimnerRenderEngine(bpy.types.RenderEngine):
     bl_use_preview = False
 
     def render(self, depsgraph):
-        import limner  # the module: build/python on PYTHONPATH, or installed
+        import limner
 
         scene = depsgraph.scene
-        scale = scene.render.resolution_percentage / 100.0
-        width, height = int(scene.render.resolution_x * scale), int(scene.render.resolution_y * scale)
+        width, height = render_size(scene)
+        wanted = passes.wanted(scene, depsgraph.view_layer)
         with tempfile.TemporaryDirectory(prefix="limner-blender-") as folder:
             self.update_stats("limner", "exporting the scene")
-            glb = export_frame(scene, folder)
-            self.update_stats("limner", "rendering")
             try:
-                image = limner.Scene(scene_description(scene, glb, width, height), directory=folder).render(
-                    threads=scene.limner.threads, progress=self.progress)
+                limner_scene_ = limner_scene(depsgraph, folder)
+                self.update_stats("limner", "rendering")
+                image = limner_scene_.render(aovs=passes.aovs_of(wanted), threads=scene.limner.threads,
+                                             progress=self.progress)
+                objects = limner_scene_.info()["objects"] if any(p.name == "IndexOB" for p in wanted) else []
             except limner.Cancelled:
                 return
             except limner.Error as error:
                 self.report({"ERROR"}, str(error))
                 return
-        # Blender's rows go bottom-up; its combined pass is linear, premultiplied RGBA, as limner's.
-        pixels = image["rgba"][::-1].reshape(-1, 4)
         result = self.begin_result(0, 0, width, height)
-        result.layers[0].passes["Combined"].rect = pixels.tolist()
+        layer = result.layers[0]
+        # Blender's rows go bottom-up; its combined pass is linear, premultiplied RGBA, as limner's.
+        layer.passes["Combined"].rect = image["rgba"][::-1].reshape(-1, 4).tolist()
+        for each in wanted:
+            layer.passes[each.name].rect = passes.pass_pixels(each, image, objects, depsgraph)[::-1].reshape(
+                -1, each.channels).tolist()
         self.end_result(result)
+
+    def update_render_passes(self, scene=None, renderlayer=None):
+        self.register_pass(scene, renderlayer, "Combined", 4, "RGBA", "COLOR")
+        for each in passes.wanted(scene, renderlayer):
+            self.register_pass(scene, renderlayer, each.name, each.channels, each.channel_ids, each.kind)
 
     def progress(self, fraction):
         self.update_progress(fraction)
@@ -140,19 +182,34 @@ class RENDER_PT_limner(bpy.types.Panel):
         layout.prop(settings, "spp")
         layout.prop(settings, "effects")
         layout.prop(settings, "threads")
+        layout.prop(settings, "aovs")
+        passes_column = layout.column(heading="Passes")
+        for toggle, _ in passes.BLENDER_PASSES:
+            passes_column.prop(context.view_layer, toggle)
 
 
 # Blender's own panels (dimensions, output, colour management…) shown for limner too.
 PANELS_SHOWN = ["RENDER_PT_format", "RENDER_PT_frame_range", "RENDER_PT_output", "RENDER_PT_color_management",
-                "DATA_PT_camera", "DATA_PT_lens", "DATA_PT_light", "WORLD_PT_context_world", "MATERIAL_PT_preview"]
+                "DATA_PT_camera", "DATA_PT_lens", "DATA_PT_light", "WORLD_PT_context_world", "MATERIAL_PT_preview",
+                "EEVEE_MATERIAL_PT_context_material"]
 
 CLASSES = [LimnerSettings, LimnerRenderEngine, RENDER_PT_limner]
+GENERATED = []  # the classes made from limner's schema, registered after CLASSES
 
 
 def register():
+    global GROUPS
     for cls in CLASSES:
         bpy.utils.register_class(cls)
     bpy.types.Scene.limner = bpy.props.PointerProperty(type=LimnerSettings)
+    import limner  # the schema the material and object properties are made from
+    GROUPS = properties.LookGroups(limner)
+    GENERATED[:] = GROUPS.classes() + [properties.settings_class(GROUPS)] + panels.CLASSES + panels.make_panels(GROUPS)
+    for cls in GENERATED:
+        bpy.utils.register_class(cls)
+    settings = GENERATED[len(GROUPS.classes())]
+    bpy.types.Material.limner = bpy.props.PointerProperty(type=settings)
+    bpy.types.Object.limner = bpy.props.PointerProperty(type=settings)
     for name in PANELS_SHOWN:
         panel = getattr(bpy.types, name, None)
         if panel is not None and hasattr(panel, "COMPAT_ENGINES"):
@@ -164,6 +221,11 @@ def unregister():
         panel = getattr(bpy.types, name, None)
         if panel is not None and hasattr(panel, "COMPAT_ENGINES"):
             panel.COMPAT_ENGINES.discard("LIMNER")
+    del bpy.types.Material.limner
+    del bpy.types.Object.limner
+    for cls in reversed(GENERATED):
+        bpy.utils.unregister_class(cls)
+    GENERATED.clear()
     del bpy.types.Scene.limner
     for cls in reversed(CLASSES):
         bpy.utils.unregister_class(cls)

@@ -5,7 +5,10 @@
 #include "python/render.h"
 #include "python/scene.h"
 
+#include "core/color.h"
 #include "look/look.h"
+#include "pigment/builtin_paints.h"
+#include "pigment/kubelka_munk.h"
 
 #include <pybind11/stl.h>
 
@@ -17,4 +20,19 @@ PYBIND11_MODULE(limner, module) {
   limner::python::bind_scene(module);
   limner::python::bind_render(module);
   module.def("looks", &limner::look_names, "The looks limner knows.");
+  module.def(
+      "paints",
+      [] {
+        pybind11::list paints;
+        for (const limner::Paint& paint : limner::builtin_paints()) {
+          const limner::KmLayer layer = limner::km_layer(paint.K, paint.S, 1.0f);
+          paints.append(pybind11::dict(
+              pybind11::arg("name") = paint.name,
+              pybind11::arg("over_white") = limner::format_hex_color(limner::km_over_paper(layer, limner::Rgb::Ones())),
+              pybind11::arg("over_black") = limner::format_hex_color(limner::km_over_paper(layer, limner::Rgb::Zero()))));
+        }
+        return paints;
+      },
+      "The built-in Kubelka-Munk paints, in Curtis' order: name, and the colour of a layer of thickness 1 over "
+      "white and over black paper (\"#rrggbb\", sRGB), as `limner paints` charts them.");
 }

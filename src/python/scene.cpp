@@ -3,6 +3,7 @@
 #include "render/render_scene.h"
 #include "scene/light_type_name.h"
 #include "scene/scene_loader.h"
+#include "serve/parameter_schema.h"
 
 #include <pybind11/stl.h>
 
@@ -155,6 +156,10 @@ void edit_scene(Scene& scene, const std::string& assignment) {
 
 }  // namespace
 
+Json Scene::schema() const {
+  return build_parameter_schema(make_watercolor_layers_explicit(*loaded_));
+}
+
 Json Scene::get(const std::string& key) const {
   const Json* node = &loaded_->root();
   std::string walked;
@@ -240,6 +245,19 @@ limner.BadInput, with the location, for a bad path or value and keeps nothing.)"
           py::arg("frame") = py::none(),
           "What `limner info` prints, as a dict: render settings, camera and the files' cameras, clips, lights, "
           "objects, materials, styles, warnings.")
+      .def(
+          "schema",
+          [](const Scene& scene) {
+            Json schema;
+            {
+              py::gil_scoped_release unlocked;  // loads the scene and builds its looks, several times
+              schema = scene.schema();
+            }
+            return from_json(schema);
+          },
+          "Every value the scene's readers read, one dict per value, as `limner serve`'s panels list them "
+          "(docs/serve.md): path (a JSON pointer), group, key, type, default, value, min/max, slider_min/"
+          "slider_max/step, choices, description. Watercolor styles without layers list their two built-in layers.")
       .def("__repr__", [](const Scene& scene) {
         std::string text = "<limner.Scene " + scene.shot().base().file_label();
         for (const std::string& assignment : scene.overrides()) text += " --set " + assignment;

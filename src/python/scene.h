@@ -32,6 +32,10 @@ class Scene {
   // scene's first frame reads it (the edits applied); BadInput for a path that does not exist.
   Json get(const std::string& key) const;
 
+  // The parameter schema of the edited scene (serve/parameter_schema.h), its
+  // watercolor styles' built-in layers written out so that they are listed.
+  Json schema() const;
+
   const std::vector<std::string>& overrides() const { return overrides_; }
   // The shot the edited scene renders (its animation read, BadInput if bad).
   Shot shot() const { return Shot(base_, overrides_); }

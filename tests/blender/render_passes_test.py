@@ -1,0 +1,140 @@
+"""limner's AOVs as Blender render passes, headless: blender -b --factory-startup --python tests/blender/render_passes_test.py
+(ctest's Blender.RenderPasses, with PYTHONPATH naming build/python).
+
+The factory cube (Pass Index 5) rendered by the limner engine with the view
+layer's Depth, Normal and Object Index passes and the AOV pass P. The
+compositor's Render Layers node feeds each pass to a File Output node (float
+EXR), so what is read back is what the compositor saw. Each must equal the
+AOV the Python module renders for the same scene, and, independently of
+limner, the centre pixel must show the cube as Blender's camera sees it: the
+rays through the pixel's corners, from the camera's own frame, hit the cube
+[-1, 1]³ at distances around the one Depth says, around the point P says, on
+the face whose normal Normal says; IndexOB is 5 on the cube and 0 on the
+world. The module's N and P are in limner's world, glTF's Y up; the passes
+in Blender's (x, −z, y)."""
+import os
+import pathlib
+import sys
+import tempfile
+
+import bpy
+import numpy
+from mathutils import Vector
+
+REPO = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(REPO / "blender"))
+WIDTH, HEIGHT = 48, 36
+PASSES = {"Depth": "Z", "Normal": "N", "IndexOB": "objectid", "P": "P"}
+
+
+def main():
+    import limner_render
+    limner_render.register()
+    scene = bpy.context.scene
+    scene.render.engine = "LIMNER"
+    scene.render.resolution_x, scene.render.resolution_y, scene.render.resolution_percentage = WIDTH, HEIGHT, 100
+    scene.limner.look = "phong"
+    scene.limner.spp = 1
+    scene.limner.aovs = "P"
+    layer = bpy.context.view_layer
+    layer.use_pass_z = layer.use_pass_normal = layer.use_pass_object_index = True
+    cube = bpy.data.objects["Cube"]
+    cube.pass_index = 5
+
+    with tempfile.TemporaryDirectory() as folder:
+        passes = composited_passes(scene, folder)
+        image = limner_render.limner_scene(bpy.context.evaluated_depsgraph_get(), folder).render(
+            aovs=list(PASSES.values()))
+        for name, aov in PASSES.items():
+            expected = image[aov]
+            if name == "IndexOB":
+                expected = numpy.where(expected > 0, 5.0, 0.0)  # the only object is the cube
+            elif aov in ("N", "P"):
+                expected = limner_render.passes.blender_axes(expected)
+            got = passes[name][..., :expected.shape[2]]
+            assert numpy.allclose(got, expected, atol=1e-5), \
+                f"pass {name} differs from AOV {aov} by up to {numpy.abs(got - expected).max()}"
+
+    x, y = WIDTH // 2, HEIGHT // 2  # from the top
+    eye, corners = camera_rays(scene, x, y)
+    centre_hit = box_hit(eye, (corners[0] + corners[2]) / 2)
+    assert centre_hit is not None, "the centre pixel's ray should hit the cube"
+    distances = [box_hit(eye, corner)[0] for corner in corners]
+    depth = passes["Depth"][y, x, 0]
+    assert min(distances) - 1e-4 <= depth <= max(distances) + 1e-4, f"Depth {depth} outside {distances}"
+    point = Vector(passes["P"][y, x, :3])
+    footprint = max((box_hit(eye, corner)[1] - centre_hit[1]).length for corner in corners)
+    assert (point - centre_hit[1]).length <= footprint + 1e-4, f"P {point} is not the cube's point {centre_hit[1]}"
+    assert abs((point - eye).length - depth) < 1e-3, "Depth should be P's distance from the eye"
+    normal = Vector(passes["Normal"][y, x, :3])
+    assert (normal - centre_hit[2]).length < 1e-3, f"Normal {normal} is not the face's {centre_hit[2]}"
+    assert passes["IndexOB"][y, x, 0] == 5 and passes["IndexOB"][0, 0, 0] == 0, "IndexOB should be 5 on the cube"
+    print(f"limner render passes: Depth, Normal, IndexOB and P reach the compositor as the module's AOVs; "
+          f"centre: depth {depth:.4f} in [{min(distances):.4f}, {max(distances):.4f}], normal {tuple(normal)}")
+
+
+def composited_passes(scene, folder):
+    """Each pass as the compositor's File Output node writes it (float EXR), (height, width, 4), top row first."""
+    scene.use_nodes = True
+    tree = scene.node_tree
+    for node in list(tree.nodes):
+        tree.nodes.remove(node)
+    layers = tree.nodes.new("CompositorNodeRLayers")
+    output = tree.nodes.new("CompositorNodeOutputFile")
+    output.base_path = folder
+    output.format.file_format = "OPEN_EXR"
+    output.format.color_depth = "32"
+    output.format.color_mode = "RGB"
+    output.file_slots.clear()
+    for name in PASSES:
+        output.file_slots.new(name)
+        tree.links.new(layers.outputs[name], output.inputs[name])
+    composite = tree.nodes.new("CompositorNodeComposite")
+    tree.links.new(layers.outputs["Image"], composite.inputs["Image"])
+    bpy.ops.render.render()
+    passes = {}
+    for name in PASSES:
+        path = os.path.join(folder, f"{name}{scene.frame_current:04d}.exr")
+        image = bpy.data.images.load(path)
+        image.colorspace_settings.name = "Non-Color"
+        values = numpy.array(image.pixels[:], dtype=numpy.float32).reshape(HEIGHT, WIDTH, 4)
+        bpy.data.images.remove(image)
+        passes[name] = values[::-1]
+    return passes
+
+
+def camera_rays(scene, x, y):
+    """The camera's eye and the world-space points of pixel (x, y from the top)'s four corners on its frame."""
+    camera = scene.camera
+    frame = [camera.matrix_world @ v for v in camera.data.view_frame(scene=scene)]  # top right, bottom right, bottom left, top left
+    top_right, bottom_right, bottom_left, top_left = frame
+
+    def at(u, v):  # u from the left, v from the top, in [0, 1]
+        top = top_left + (top_right - top_left) * u
+        bottom = bottom_left + (bottom_right - bottom_left) * u
+        return top + (bottom - top) * v
+
+    corners = [at(x / WIDTH, y / HEIGHT), at((x + 1) / WIDTH, y / HEIGHT), at((x + 1) / WIDTH, (y + 1) / HEIGHT),
+               at(x / WIDTH, (y + 1) / HEIGHT)]
+    return camera.matrix_world.translation.copy(), corners
+
+
+def box_hit(eye, through):
+    """(distance, point, outward normal) where the ray from `eye` through `through` enters [-1, 1]³, or None."""
+    direction = (through - eye).normalized()
+    near, far, axis = -1e30, 1e30, 0
+    for a in range(3):
+        if abs(direction[a]) < 1e-12:
+            continue
+        t0, t1 = (-1 - eye[a]) / direction[a], (1 - eye[a]) / direction[a]
+        if min(t0, t1) > near:
+            near, axis = min(t0, t1), a
+        far = min(far, max(t0, t1))
+    if near > far or near < 0:
+        return None
+    normal = Vector((0, 0, 0))
+    normal[axis] = -1.0 if direction[axis] > 0 else 1.0
+    return near, eye + direction * near, normal
+
+
+main()  # an exception exits Blender with 1 (--python-exit-code 1)

@@ -25,7 +25,10 @@ def draw_entries(layout, group, entries, start):
     column.use_property_split = True
     column.use_property_decorate = False
     heading = None
+    parents = {}  # each nested object's keys together, in the order the objects first appear
     for entry in entries:
+        parents.setdefault("/".join(entry["relative"].split("/")[start:-1]), []).append(entry)
+    for entry in [entry for group_entries in parents.values() for entry in group_entries]:
         parts = entry["relative"].split("/")
         parent = "/".join(parts[start:-1])
         if parent != heading:

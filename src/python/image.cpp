@@ -7,6 +7,9 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <cctype>
+#include <filesystem>
+
 namespace py = pybind11;
 
 namespace limner::python {
@@ -17,7 +20,8 @@ namespace {
 constexpr const char* kBeauty = "rgba";
 
 // The buffer's channels of AOV `name`: itself (a scalar such as Z or
-// layer0.thickness) or NAME.X/Y/Z(/W: motion), NAME.R/G/B, NAME.U/V (AovChannel::channel_names).
+// layer0.thickness) or NAME.X/Y/Z(/W: motion), NAME.R/G/B, NAME.U/V (AovChannel::channel_names),
+// or NAME00.R … NAME02.A (Cryptomatte).
 std::vector<int> aov_channels(const ImageBuffer& buffer, const std::string& name) {
   if (name == kBeauty) return {buffer.channel_index("R"), buffer.channel_index("G"), buffer.channel_index("B"), buffer.channel_index("A")};
   std::vector<int> channels;
@@ -26,7 +30,12 @@ std::vector<int> aov_channels(const ImageBuffer& buffer, const std::string& name
     const std::string& channel = names[c];
     const bool component = channel.size() == name.size() + 2 && channel.compare(0, name.size(), name) == 0 &&
                            channel[name.size()] == '.' && std::string("XYZWRGBUV").find(channel.back()) != std::string::npos;
-    if (channel == name || component) channels.push_back(c);
+    // Cryptomatte's ranked layers: CryptoObject00.R … CryptoObject02.A.
+    const bool ranked = channel.size() == name.size() + 4 && channel.compare(0, name.size(), name) == 0 &&
+                        std::isdigit(static_cast<unsigned char>(channel[name.size()])) &&
+                        std::isdigit(static_cast<unsigned char>(channel[name.size() + 1])) &&
+                        channel[name.size() + 2] == '.' && std::string("RGBA").find(channel.back()) != std::string::npos;
+    if (channel == name || component || ranked) channels.push_back(c);
   }
   return channels;
 }
@@ -56,6 +65,22 @@ py::array_t<float> named_array(const Image& image, const std::string& name) {
     throw py::key_error(message + "; ask for AOVs with render(aovs=[...]))");
   }
   return channels_array(image.buffer, aov_channels(image.buffer, name));
+}
+
+// Image.write: the CLI's output options (app/render_command.cpp), checked as it checks them.
+void write(const Image& image, const py::object& path, const std::string& colorspace, bool exr_multipart,
+           const std::string& ocio_config) {
+  const std::string text = py::module_::import("os").attr("fspath")(path).cast<std::string>();
+  const FramePathPattern pattern(text, SourceLocation{text});
+  const std::filesystem::path file = pattern.path_for(image.frame);
+  if (exr_multipart && image_format_for(file, SourceLocation{text}) != ImageFormat::Exr)
+    throw_input_error(SourceLocation{"exr_multipart=True"}, "exr_multipart is for OpenEXR output: write NAME.exr");
+  WriteOptions options = image.write_options;
+  options.exr_multipart = exr_multipart;
+  py::gil_scoped_release unlocked;  // an OpenColorIO config may be read
+  if (!colorspace.empty())
+    options.colorspace = OutputColorspace::find(colorspace, ocio_config, SourceLocation{"colorspace=" + colorspace});
+  write_image(file, image.buffer, options);
 }
 
 py::bytes png_bytes(const Image& image) {
@@ -90,17 +115,14 @@ image["Z"]… are the AOVs asked for; each is a float32 array of shape
         py::array array = named_array(image, kBeauty);
         return dtype.is_none() ? array : array.attr("astype")(dtype).cast<py::array>();
       }, py::arg("dtype") = py::none())
-      .def(
-          "write",
-          [](const Image& image, const py::object& path) {
-            const std::string text = py::module_::import("os").attr("fspath")(path).cast<std::string>();
-            const FramePathPattern pattern(text, SourceLocation{text});
-            py::gil_scoped_release unlocked;
-            write_image(pattern.path_for(image.frame), image.buffer, image.write_options);
-          },
-          py::arg("path"),
-          "Writes the image as `limner render -o PATH` does (the format by the extension: .png, .jpg, .exr with "
-          "every AOV as a layer, .tif); a run of '#' or %04d in PATH is the frame number.")
+      .def("write", &write, py::arg("path"), py::kw_only(), py::arg("colorspace") = "",
+           py::arg("exr_multipart") = false, py::arg("ocio_config") = "",
+           "Writes the image as `limner render -o PATH` does (the format by the extension: .png, .jpg, .exr with "
+           "every AOV as a layer, .tif); a run of '#' or %04d in PATH is the frame number. COLORSPACE is "
+           "--output-colorspace's: \"sRGB\", \"linear\", or a colour space or \"DISPLAY/VIEW\" of the OpenColorIO "
+           "config OCIO_CONFIG (default: $OCIO); empty: sRGB for PNG, JPEG and TIFF, scene-linear for EXR. Only "
+           "R, G, B are transformed, never alpha or an AOV. EXR_MULTIPART (.exr only) is --exr-multipart: one "
+           "part per layer.")
       .def("png", &png_bytes, "The PNG file's bytes (8-bit sRGB, straight alpha), as write() would write them.")
       .def("_repr_png_", &png_bytes)
       .def("__repr__", [](const Image& image) {

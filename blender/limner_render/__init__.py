@@ -76,16 +76,19 @@ def hex_colour(linear):
     return "#" + "".join(f"{round(encode(c) * 255):02x}" for c in linear)
 
 
-def export_frame(scene, folder):
-    """The scene at the current frame as a .glb (Blender's glTF exporter, modifiers applied, Y up)."""
+def export_frame(scene, folder, animated=False):
+    """The scene at the current frame as a .glb (Blender's glTF exporter, modifiers applied, Y up); `animated`:
+    with its animation over the frame range, sampled every frame (frame f at f/fps, as limner reads glTF), so
+    that limner sees the frames around the current one (motion vectors)."""
     path = os.path.join(folder, "frame.glb")
     bpy.ops.export_scene.gltf(filepath=path, export_format="GLB", export_apply=True, export_cameras=True,
-                              export_lights=True, export_materials="EXPORT", export_animations=False,
-                              use_renderable=True, export_yup=True, export_current_frame=True)
+                              export_lights=True, export_materials="EXPORT", export_animations=animated,
+                              export_frame_range=True, export_force_sampling=True,
+                              use_renderable=True, export_yup=True, export_current_frame=not animated)
     return path
 
 
-def scene_description(depsgraph, glb, width, height):
+def scene_description(depsgraph, glb, width, height, animated=False):
     """The limner scene (a dict in docs/scene-format.md's format) that renders `glb` as Blender would frame it."""
     scene = depsgraph.scene
     settings = scene.limner
@@ -103,6 +106,9 @@ def scene_description(depsgraph, glb, width, height):
         description["assign"] = assign
     if scene.camera is not None:
         description["camera"] = scene.camera.name
+    if animated:
+        description["animation"] = {"frames": [scene.frame_start, scene.frame_end],
+                                    "fps": scene.render.fps / scene.render.fps_base}
     return description
 
 
@@ -111,13 +117,14 @@ def render_size(scene):
     return int(scene.render.resolution_x * scale), int(scene.render.resolution_y * scale)
 
 
-def limner_scene(depsgraph, folder):
-    """The limner.Scene of the frame `depsgraph` shows, its glTF written into `folder` (kept while it renders)."""
+def limner_scene(depsgraph, folder, animated=False):
+    """The limner.Scene of `depsgraph`'s scene, its glTF written into `folder` (kept while it renders): the
+    current frame, or (`animated`) the frame range, whose current frame is to be rendered."""
     import limner  # the module: build/python on PYTHONPATH, or installed
     scene = depsgraph.scene
     width, height = render_size(scene)
-    glb = export_frame(scene, folder)
-    return limner.Scene(scene_description(depsgraph, glb, width, height), directory=folder)
+    glb = export_frame(scene, folder, animated)
+    return limner.Scene(scene_description(depsgraph, glb, width, height, animated), directory=folder)
 
 
 class LimnerRenderEngine(bpy.types.RenderEngine):
@@ -134,9 +141,12 @@ class LimnerRenderEngine(bpy.types.RenderEngine):
         with tempfile.TemporaryDirectory(prefix="limner-blender-") as folder:
             self.update_stats("limner", "exporting the scene")
             try:
-                limner_scene_ = limner_scene(depsgraph, folder)
+                # Motion needs the frames around this one: then the animation is exported too.
+                animated = any(each.aov == "motion" for each in wanted)
+                limner_scene_ = limner_scene(depsgraph, folder, animated)
                 self.update_stats("limner", "rendering")
-                image = limner_scene_.render(aovs=passes.aovs_of(wanted), threads=scene.limner.threads,
+                image = limner_scene_.render(scene.frame_current if animated else None,
+                                             aovs=passes.aovs_of(wanted), threads=scene.limner.threads,
                                              progress=self.progress)
                 objects = limner_scene_.info()["objects"] if any(p.name == "IndexOB" for p in wanted) else []
             except limner.Cancelled:

@@ -6,16 +6,19 @@ the limner render panel) map onto limner's AOVs (docs/rendering.md § AOVs):
 | Blender pass | limner AOV | what it holds |
 | Depth (Z)    | Z          | distance from the camera's eye (along the ray, not the view axis) |
 | Normal       | N          | world-space shading normal |
+| Vector       | motion     | Blender's Vector layout: pixels, y up; X, Y: previous − now, Z, W: now − next |
 | IndexOB      | objectid   | the Blender object's Pass Index (Object › Relations), 0 where no object |
 
 Any other AOV named in the render panel's "AOV Passes" becomes a pass of its
 own name (lines.alpha, layer0.thickness, P, uv, objectid…), with the AOV's
-channels (uv gets a third, zero, as Blender's UV pass has). World-space
+channels (uv gets a third, zero, as Blender's UV pass has; a four-channel
+AOV is a colour pass, since the compositor's vector sockets carry three
+values: the Vector pass's fourth reaches Vector Blur, not a File Output). World-space
 vectors (N, P, dir1, dir2) are turned back into Blender's axes: the scene
 went to limner through glTF, Y up.
 
-Blender's Vector pass is not filled: the engine exports one frame at a time,
-so limner sees no motion (its `motion` AOV would be zero).
+For Vector (or a `motion` AOV pass) the engine exports the animation of the
+frame range with the frame, so that limner sees the frames around it.
 """
 
 from dataclasses import dataclass
@@ -35,10 +38,11 @@ class Pass:
 BLENDER_PASSES = [
     ("use_pass_z", Pass("Depth", "Z", 1, "Z", "VALUE")),
     ("use_pass_normal", Pass("Normal", "N", 3, "XYZ", "VECTOR")),
+    ("use_pass_vector", Pass("Vector", "motion", 4, "XYZW", "VECTOR")),
     ("use_pass_object_index", Pass("IndexOB", "objectid", 1, "X", "VALUE")),
 ]
 # Channel counts of the AOVs that are not one value per pixel (docs/rendering.md).
-VECTOR_AOVS = {"N": 3, "P": 3, "uv": 3, "dir1": 3, "dir2": 3}
+VECTOR_AOVS = {"N": 3, "P": 3, "uv": 3, "dir1": 3, "dir2": 3, "motion": 4}
 WORLD_VECTORS = {"N", "P", "dir1", "dir2"}
 
 
@@ -49,8 +53,9 @@ def blender_axes(values):
 
 def custom_pass(aov):
     channels = VECTOR_AOVS.get(aov, 1)
-    ids = {1: "X", 3: "XYZ", 4: "XYZW"}[channels]
-    return Pass(aov, aov, channels, ids, "VALUE" if channels == 1 else "VECTOR")
+    if channels == 4:  # the compositor's vector sockets hold three values; a colour socket keeps all four
+        return Pass(aov, aov, 4, "RGBA", "COLOR")
+    return Pass(aov, aov, channels, {1: "X", 3: "XYZ"}[channels], "VALUE" if channels == 1 else "VECTOR")
 
 
 def wanted(scene, view_layer):

@@ -71,6 +71,48 @@ def main():
     assert passes["IndexOB"][y, x, 0] == 5 and passes["IndexOB"][0, 0, 0] == 0, "IndexOB should be 5 on the cube"
     print(f"limner render passes: Depth, Normal, IndexOB and P reach the compositor as the module's AOVs; "
           f"centre: depth {depth:.4f} in [{min(distances):.4f}, {max(distances):.4f}], normal {tuple(normal)}")
+    check_vector(scene, cube)
+
+
+def check_vector(scene, cube):
+    """The cube moving +x one unit a frame (linear keys at frames 1 and 3), frame 2 rendered with the Vector pass
+    and the AOV pass motion: both must be the module's motion AOV, and at the centre pixel the projection, by Blender's own camera, of the
+    cube's point there (the P pass) one frame before and after: (before − now, now − after) in pixels, y up."""
+    from bpy_extras.object_utils import world_to_camera_view
+    import limner_render
+    for frame, x in [(1, -1.0), (3, 1.0)]:
+        cube.location.x = x
+        cube.keyframe_insert("location", index=0, frame=frame)
+    for curve in cube.animation_data.action.fcurves:
+        for key in curve.keyframe_points:
+            key.interpolation = "LINEAR"
+    scene.frame_start, scene.frame_end = 1, 3
+    scene.frame_set(2)
+    bpy.context.view_layer.use_pass_vector = True
+    scene.limner.aovs = "P, motion"
+    PASSES.update(Vector="motion", motion="motion")
+    with tempfile.TemporaryDirectory() as folder:
+        passes = composited_passes(scene, folder)
+        image = limner_render.limner_scene(bpy.context.evaluated_depsgraph_get(), folder, animated=True).render(
+            2, aovs=["motion"])
+    # The compositor's vector sockets carry X, Y, Z of Vector (W reaches Vector Blur only); the motion pass all four.
+    for name, channels in [("Vector", 3), ("motion", 4)]:
+        difference = numpy.abs(passes[name][..., :channels] - image["motion"][..., :channels]).max()
+        assert difference < 1e-4, f"{name} differs from the motion AOV by up to {difference}"
+    x, y = WIDTH // 2, HEIGHT // 2
+    now = Vector(passes["P"][y, x, :3])
+
+    def pixel(point):
+        u, v, _ = world_to_camera_view(scene, scene.camera, point)
+        return Vector((u * WIDTH, v * HEIGHT))
+
+    step = Vector((1.0, 0.0, 0.0))
+    expected = list(pixel(now - step) - pixel(now)) + list(pixel(now) - pixel(now + step))
+    got = passes["motion"][y, x]
+    assert max(abs(g - e) for g, e in zip(got, expected)) < 0.05, f"Vector {list(got)}, projected {expected}"
+    assert abs(got[0]) > 1, "the cube moves several pixels a frame"
+    print(f"limner Vector pass: the module's motion; at the centre {[round(float(v), 3) for v in got]}, "
+          f"projected by Blender's camera {[round(v, 3) for v in expected]}")
 
 
 def composited_passes(scene, folder):
@@ -84,7 +126,7 @@ def composited_passes(scene, folder):
     output.base_path = folder
     output.format.file_format = "OPEN_EXR"
     output.format.color_depth = "32"
-    output.format.color_mode = "RGB"
+    output.format.color_mode = "RGBA"  # Vector has four channels
     output.file_slots.clear()
     for name in PASSES:
         output.file_slots.new(name)

@@ -161,6 +161,8 @@ class LimnerRenderEngine(bpy.types.RenderEngine):
         for each in wanted:
             layer.passes[each.name].rect = passes.pass_pixels(each, image, objects, depsgraph)[::-1].reshape(
                 -1, each.channels).tolist()
+        for key, value in passes.cryptomatte_stamps(limner, image, depsgraph.view_layer.name).items():
+            result.stamp_data_add_field(key, value)
         self.end_result(result)
 
     def update_render_passes(self, scene=None, renderlayer=None):
@@ -194,7 +196,7 @@ class RENDER_PT_limner(bpy.types.Panel):
         layout.prop(settings, "threads")
         layout.prop(settings, "aovs")
         passes_column = layout.column(heading="Passes")
-        for toggle, _ in passes.BLENDER_PASSES:
+        for toggle in passes.PASS_TOGGLES:
             passes_column.prop(context.view_layer, toggle)
 
 

@@ -8,6 +8,12 @@ the limner render panel) map onto limner's AOVs (docs/rendering.md § AOVs):
 | Normal       | N          | world-space shading normal |
 | Vector       | motion     | Blender's Vector layout: pixels, y up; X, Y: previous − now, Z, W: now − next |
 | IndexOB      | objectid   | the Blender object's Pass Index (Object › Relations), 0 where no object |
+| CryptoObject00…02, CryptoMaterial00…02 | CryptoObject, CryptoMaterial | Cryptomatte's ranked (ID, coverage) pairs, 6 ranks |
+
+Blender's Cryptomatte node finds a layer's manifest in the render result's
+metadata under the view layer's name ("ViewLayer.CryptoObject"), so limner's
+manifest (the same IDs: MurmurHash3 of the object and material names) is
+stamped under that name (cryptomatte_stamps).
 
 Any other AOV named in the render panel's "AOV Passes" becomes a pass of its
 own name (lines.alpha, layer0.thickness, P, uv, objectid…), with the AOV's
@@ -23,6 +29,8 @@ frame range with the frame, so that limner sees the frames around it.
 
 from dataclasses import dataclass
 
+import json
+
 import numpy
 
 
@@ -33,6 +41,7 @@ class Pass:
     channels: int
     channel_ids: str
     kind: str         # VALUE, VECTOR or COLOR
+    first: int = 0    # the AOV's first channel in the pass (Cryptomatte: 4 per layer)
 
 
 BLENDER_PASSES = [
@@ -40,7 +49,10 @@ BLENDER_PASSES = [
     ("use_pass_normal", Pass("Normal", "N", 3, "XYZ", "VECTOR")),
     ("use_pass_vector", Pass("Vector", "motion", 4, "XYZW", "VECTOR")),
     ("use_pass_object_index", Pass("IndexOB", "objectid", 1, "X", "VALUE")),
-]
+] + [(f"use_pass_cryptomatte_{kind}", Pass(f"{layer}{part:02d}", layer, 4, "RGBA", "COLOR", 4 * part))
+     for kind, layer in [("object", "CryptoObject"), ("material", "CryptoMaterial")] for part in range(3)]
+# The toggles shown in the limner render panel (each once).
+PASS_TOGGLES = list(dict.fromkeys(toggle for toggle, _ in BLENDER_PASSES))
 # Channel counts of the AOVs that are not one value per pixel (docs/rendering.md).
 VECTOR_AOVS = {"N": 3, "P": 3, "uv": 3, "dir1": 3, "dir2": 3, "motion": 4}
 WORLD_VECTORS = {"N", "P", "dir1", "dir2"}
@@ -96,4 +108,14 @@ def pass_pixels(each, image, objects, depsgraph):
     if values.shape[2] < each.channels:
         padding = numpy.zeros(values.shape[:2] + (each.channels - values.shape[2],), dtype=numpy.float32)
         values = numpy.concatenate([values, padding], axis=2)
-    return values[..., :each.channels]
+    return values[..., each.first:each.first + each.channels]
+
+
+def cryptomatte_stamps(limner, image, view_layer_name):
+    """The render result's metadata for the image's Cryptomatte layers, named as Blender names them."""
+    stamps = {}
+    for key, value in image.metadata.items():
+        if key.startswith("cryptomatte/") and key.endswith("/name"):
+            names = list(json.loads(image.metadata[key[:-len("name")] + "manifest"]))
+            stamps.update(limner.cryptomatte_metadata(f"{view_layer_name}.{value}", names))
+    return stamps

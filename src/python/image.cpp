@@ -99,6 +99,9 @@ image["Z"]… are the AOVs asked for; each is a float32 array of shape
       .def_property_readonly("height", [](const Image& image) { return image.buffer.height(); })
       .def_readonly("frame", &Image::frame)
       .def_readonly("aovs", &Image::aovs, "The AOVs' names, in the order asked for.")
+      .def_property_readonly("metadata", [](const Image& image) { return image.buffer.metadata(); },
+                             "The image's own attributes, as the EXR gets them: the Cryptomatte manifests "
+                             "(cryptomatte/KEY/name, hash, conversion, manifest).")
       .def_property_readonly("channels", [](const Image& image) { return image.buffer.channel_names(); },
                              "Every channel's name, as the EXR has them: R, G, B, A, N.X, N.Y, N.Z, Z, …")
       .def("keys", [](const Image& image) {

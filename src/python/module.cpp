@@ -9,6 +9,7 @@
 #include "look/look.h"
 #include "pigment/builtin_paints.h"
 #include "pigment/kubelka_munk.h"
+#include "render/cryptomatte.h"
 
 #include <pybind11/stl.h>
 
@@ -20,6 +21,10 @@ PYBIND11_MODULE(limner, module) {
   limner::python::bind_scene(module);
   limner::python::bind_render(module);
   module.def("looks", &limner::look_names, "The looks limner knows.");
+  module.def("cryptomatte_metadata", &limner::cryptomatte_metadata, pybind11::arg("layer"), pybind11::arg("names"),
+             "The Cryptomatte specification's attributes of layer LAYER whose IDs are the MurmurHash3 of NAMES: "
+             "cryptomatte/KEY/name, hash, conversion and manifest, KEY the first 7 hex digits of LAYER's hash "
+             "(as limner's EXR has them for CryptoObject and CryptoMaterial).");
   module.def(
       "paints",
       [] {

@@ -72,6 +72,56 @@ def main():
     print(f"limner render passes: Depth, Normal, IndexOB and P reach the compositor as the module's AOVs; "
           f"centre: depth {depth:.4f} in [{min(distances):.4f}, {max(distances):.4f}], normal {tuple(normal)}")
     check_vector(scene, cube)
+    check_cryptomatte(scene)
+
+
+def check_cryptomatte(scene):
+    """A sphere beside the cube, the CryptoObject passes on: Blender's own Cryptomatte node, reading the passes and
+    the manifest the engine stamps on the render result, cuts the cube's matte, which must be where the module's
+    objectid is the cube's (1 sample a pixel: the coverage is 0 or 1), and the sphere's likewise."""
+    import limner_render
+    bpy.ops.mesh.primitive_uv_sphere_add(radius=0.8, location=(0.0, -2.2, 0.0))
+    bpy.context.active_object.name = "Ball"
+    bpy.context.view_layer.use_pass_cryptomatte_object = True
+    scene.limner.aovs = ""
+    layer = bpy.context.view_layer
+    layer.use_pass_z = layer.use_pass_normal = layer.use_pass_vector = False
+    PASSES.clear()
+    tree = scene.node_tree
+    mattes = {}
+    with tempfile.TemporaryDirectory() as folder:
+        for name in ("Cube", "Ball"):
+            for node in list(tree.nodes):
+                tree.nodes.remove(node)
+            layers = tree.nodes.new("CompositorNodeRLayers")
+            crypto = tree.nodes.new("CompositorNodeCryptomatteV2")
+            crypto.source = "RENDER"
+            crypto.scene = scene
+            crypto.layer_name = f"{layer.name}.CryptoObject"
+            crypto.matte_id = name
+            tree.links.new(layers.outputs["Image"], crypto.inputs["Image"])
+            output = tree.nodes.new("CompositorNodeOutputFile")
+            output.base_path = folder
+            output.format.file_format = "OPEN_EXR"
+            output.format.color_depth = "32"
+            output.file_slots.clear()
+            output.file_slots.new(name)
+            tree.links.new(crypto.outputs["Matte"], output.inputs[name])
+            composite = tree.nodes.new("CompositorNodeComposite")
+            tree.links.new(layers.outputs["Image"], composite.inputs["Image"])
+            bpy.ops.render.render()
+            image = bpy.data.images.load(os.path.join(folder, f"{name}{scene.frame_current:04d}.exr"))
+            mattes[name] = numpy.array(image.pixels[:], dtype=numpy.float32).reshape(HEIGHT, WIDTH, 4)[::-1, :, 0]
+            bpy.data.images.remove(image)
+        limner_scene = limner_render.limner_scene(bpy.context.evaluated_depsgraph_get(), folder)
+        ids = limner_scene.render(scene.frame_current, aovs=["objectid"])["objectid"][..., 0]
+        objects = [o["name"] for o in limner_scene.info()["objects"]]
+    for name, matte in mattes.items():
+        expected = (ids == 1 + objects.index(name)).astype(numpy.float32)
+        assert expected.sum() > 20, f"{name} should be seen"
+        assert numpy.abs(matte - expected).max() < 1e-4, f"{name}'s matte differs from its objectid region"
+    print(f"limner Cryptomatte passes: Blender's Cryptomatte node cuts Cube ({int(mattes['Cube'].sum())} pixels) and "
+          f"Ball ({int(mattes['Ball'].sum())}) as the objectid AOV has them")
 
 
 def check_vector(scene, cube):

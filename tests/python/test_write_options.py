@@ -92,3 +92,17 @@ def test_bad_options_are_bad_input(image, tmp_path):
 def test_cryptomatte_aovs_have_their_ranked_channels(tmp_path):
     image = limner.Scene(SPHERE_SCENE).render(aovs=["CryptoObject"])
     assert image["CryptoObject"].shape == (36, 48, 12), "three RGBA layers: ID, coverage × 2 ranks each"
+
+
+def test_cryptomatte_manifest_is_the_specifications():
+    # The Cryptomatte specification's example manifest gives "bunny" the ID 13851a76.
+    stamps = limner.cryptomatte_metadata("CryptoObject", ["bunny"])
+    keys = sorted(stamps)
+    assert [key.split("/")[2] for key in keys] == ["conversion", "hash", "manifest", "name"]
+    prefix = keys[0].rsplit("/", 1)[0] + "/"
+    assert stamps[prefix + "manifest"] == '{"bunny":"13851a76"}'
+    assert stamps[prefix + "hash"] == "MurmurHash3_32" and stamps[prefix + "name"] == "CryptoObject"
+    scene = dict(SPHERE_SCENE, objects=[dict(SPHERE_SCENE["objects"][0], name="bunny")])
+    image = limner.Scene(scene).render(aovs=["CryptoObject"])
+    assert {k: v for k, v in image.metadata.items() if k.startswith("cryptomatte/")} == stamps, \
+        "the image's manifest is the one the function gives"

@@ -133,7 +133,11 @@ class LimnerRenderEngine(bpy.types.RenderEngine):
     bl_use_preview = False
 
     def render(self, depsgraph):
-        import limner
+        try:
+            import limner
+        except ImportError as error:
+            self.report({"ERROR"}, f"limner: {error} (docs/blender.md § Install)")
+            return
 
         scene = depsgraph.scene
         width, height = render_size(scene)
@@ -189,6 +193,8 @@ class RENDER_PT_limner(bpy.types.Panel):
     def draw(self, context):
         settings = context.scene.limner
         layout = self.layout
+        if GROUPS is None:
+            layout.label(text="The Python module limner was not found (docs/blender.md § Install)", icon="ERROR")
         layout.use_property_split = True
         layout.prop(settings, "look")
         layout.prop(settings, "spp")
@@ -214,7 +220,12 @@ def register():
     for cls in CLASSES:
         bpy.utils.register_class(cls)
     bpy.types.Scene.limner = bpy.props.PointerProperty(type=LimnerSettings)
-    import limner  # the schema the material and object properties are made from
+    try:
+        import limner  # the schema the material and object properties are made from
+    except ImportError:
+        GROUPS = None  # the render panel says so; a render reports the missing module
+        register_panels_shown()
+        return
     GROUPS = properties.LookGroups(limner)
     GENERATED[:] = GROUPS.classes() + [properties.settings_class(GROUPS)] + panels.CLASSES + panels.make_panels(GROUPS)
     for cls in GENERATED:
@@ -222,6 +233,10 @@ def register():
     settings = GENERATED[len(GROUPS.classes())]
     bpy.types.Material.limner = bpy.props.PointerProperty(type=settings)
     bpy.types.Object.limner = bpy.props.PointerProperty(type=settings)
+    register_panels_shown()
+
+
+def register_panels_shown():
     for name in PANELS_SHOWN:
         panel = getattr(bpy.types, name, None)
         if panel is not None and hasattr(panel, "COMPAT_ENGINES"):
@@ -233,8 +248,9 @@ def unregister():
         panel = getattr(bpy.types, name, None)
         if panel is not None and hasattr(panel, "COMPAT_ENGINES"):
             panel.COMPAT_ENGINES.discard("LIMNER")
-    del bpy.types.Material.limner
-    del bpy.types.Object.limner
+    if GENERATED:
+        del bpy.types.Material.limner
+        del bpy.types.Object.limner
     for cls in reversed(GENERATED):
         bpy.utils.unregister_class(cls)
     GENERATED.clear()

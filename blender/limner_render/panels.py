@@ -9,6 +9,7 @@ so what is drawn follows the schema as the properties do.
 import bpy
 
 from . import properties
+from .styles import MESH_TYPES
 
 ENGINE = "LIMNER"
 OWNERS = {"MATERIAL": ("material", "Material"), "OBJECT": ("object", "Object")}
@@ -108,7 +109,8 @@ def make_panels(groups):
 
 def owner_panel(owner, context_name, parent_id):
     def poll(cls, context):
-        return context.engine == ENGINE and getattr(context, context_name, None) is not None
+        data = getattr(context, context_name, None)
+        return context.engine == ENGINE and data is not None and (owner != "OBJECT" or data.type in MESH_TYPES)
 
     def draw(self, context):
         self.layout.use_property_split = True
@@ -121,8 +123,9 @@ def owner_panel(owner, context_name, parent_id):
 
 def section_panel(owner, context_name, parent_id, look, group, groups, section):
     def poll(cls, context):
-        settings = owner_settings(context, owner)
-        return context.engine == ENGINE and settings is not None and settings.look == look
+        data = getattr(context, context_name, None)
+        return (context.engine == ENGINE and data is not None and data.limner.look == look and
+                (owner != "OBJECT" or data.type in MESH_TYPES))
 
     def draw(self, context):
         look_settings = getattr(owner_settings(context, owner), look)

@@ -41,12 +41,8 @@ set_tests_properties(Python.Pytest PROPERTIES TIMEOUT 600
 # Debian's Blender runs the system python3, so it imports build/python's module.
 find_program(BLENDER_EXECUTABLE blender)
 if(BLENDER_EXECUTABLE)
-  add_test(NAME Blender.RenderEngine
-    COMMAND ${BLENDER_EXECUTABLE} -b --factory-startup -noaudio --python-exit-code 1
-            --python ${CMAKE_SOURCE_DIR}/tests/blender/render_engine_test.py)
-  set_tests_properties(Blender.RenderEngine PROPERTIES TIMEOUT 300
-    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
-  foreach(test StyleProperties:style_properties_test RenderPasses:render_passes_test)
+  # The add-on's headless tests: ctest name, script in tests/blender.
+  foreach(test RenderEngine:render_engine_test StyleProperties:style_properties_test RenderPasses:render_passes_test)
     string(REPLACE ":" ";" parts ${test})
     list(GET parts 0 name)
     list(GET parts 1 script)

@@ -165,9 +165,11 @@ class LimnerRenderEngine(bpy.types.RenderEngine):
         for each in wanted:
             layer.passes[each.name].rect = passes.pass_pixels(each, image, objects, depsgraph)[::-1].reshape(
                 -1, each.channels).tolist()
-        for key, value in passes.cryptomatte_stamps(limner, image, depsgraph.view_layer.name).items():
-            result.stamp_data_add_field(key, value)
         self.end_result(result)
+        # On the final result (as Cycles stamps its own), which files and the compositor read.
+        final = self.get_result()
+        for key, value in passes.cryptomatte_stamps(limner, image, depsgraph.view_layer.name).items():
+            final.stamp_data_add_field(key, value)
 
     def update_render_passes(self, scene=None, renderlayer=None):
         self.register_pass(scene, renderlayer, "Combined", 4, "RGBA", "COLOR")

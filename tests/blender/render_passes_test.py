@@ -12,8 +12,10 @@ rays through the pixel's corners, from the camera's own frame, hit the cube
 the face whose normal Normal says; IndexOB is 5 on the cube and 0 on the
 world. The module's N and P are in limner's world, glTF's Y up; the passes
 in Blender's (x, −z, y)."""
+import json
 import os
 import pathlib
+import struct
 import sys
 import tempfile
 
@@ -122,6 +124,71 @@ def check_cryptomatte(scene):
         assert numpy.abs(matte - expected).max() < 1e-4, f"{name}'s matte differs from its objectid region"
     print(f"limner Cryptomatte passes: Blender's Cryptomatte node cuts Cube ({int(mattes['Cube'].sum())} pixels) and "
           f"Ball ({int(mattes['Ball'].sum())}) as the objectid AOV has them")
+    check_manifest(scene, layer.name)
+
+
+def check_manifest(scene, view_layer):
+    """The manifest the engine stamps reaches the multilayer EXR Blender writes, under the key the specification
+    gives Blender's layer name, with each name's MurmurHash3 ID (computed here from the specification)."""
+    for node in list(scene.node_tree.nodes):
+        scene.node_tree.nodes.remove(node)
+    scene.use_nodes = False
+    scene.render.image_settings.file_format = "OPEN_EXR_MULTILAYER"
+    with tempfile.TemporaryDirectory() as folder:
+        scene.render.filepath = os.path.join(folder, "layers.exr")
+        bpy.ops.render.render(write_still=True)
+        attributes = exr_string_attributes(scene.render.filepath)
+    layer_name = f"{view_layer}.CryptoObject"
+    key = f"cryptomatte/{murmur3_32(layer_name.encode()):08x}"[:len("cryptomatte/") + 7]
+    assert attributes.get(key + "/name") == layer_name, sorted(attributes)
+    assert attributes[key + "/hash"] == "MurmurHash3_32"
+    manifest = json.loads(attributes[key + "/manifest"])
+    assert manifest == {name: f"{cryptomatte_id_bits(name):08x}" for name in ("Ball", "Cube")}, manifest
+    print(f"limner Cryptomatte manifest: in Blender's EXR under {key}: {manifest}")
+
+
+def exr_string_attributes(path):
+    """The string attributes of an OpenEXR file's (first) header, read by the file layout's specification."""
+    data = pathlib.Path(path).read_bytes()
+    assert data[:4] == b"\x76\x2f\x31\x01"
+    position, attributes = 8, {}
+    while data[position] != 0:
+        name_end = data.index(b"\0", position)
+        type_end = data.index(b"\0", name_end + 1)
+        size = struct.unpack("<i", data[type_end + 1:type_end + 5])[0]
+        value = data[type_end + 5:type_end + 5 + size]
+        if data[name_end + 1:type_end] == b"string":
+            attributes[data[position:name_end].decode()] = value.decode()
+        position = type_end + 5 + size
+    return attributes
+
+
+def murmur3_32(data, seed=0):
+    """MurmurHash3_x86_32, the Cryptomatte specification's hash."""
+    def rotl(x, r):
+        return ((x << r) | (x >> (32 - r))) & 0xFFFFFFFF
+    c1, c2, h = 0xCC9E2D51, 0x1B873593, seed
+    blocks = len(data) // 4
+    for i in range(blocks):
+        k = struct.unpack("<I", data[4 * i:4 * i + 4])[0]
+        k = (rotl((k * c1) & 0xFFFFFFFF, 15) * c2) & 0xFFFFFFFF
+        h = (rotl(h ^ k, 13) * 5 + 0xE6546B64) & 0xFFFFFFFF
+    tail, k = data[4 * blocks:], 0
+    for i, byte in enumerate(tail):
+        k |= byte << (8 * i)
+    if tail:
+        h ^= (rotl((k * c1) & 0xFFFFFFFF, 15) * c2) & 0xFFFFFFFF
+    h ^= len(data)
+    for shift, multiplier in [(16, 0x85EBCA6B), (13, 0xC2B2AE35)]:
+        h = ((h ^ (h >> shift)) * multiplier) & 0xFFFFFFFF
+    return h ^ (h >> 16)
+
+
+def cryptomatte_id_bits(name):
+    """The specification's float ID of a name, as bits: the hash with its exponent kept normal and finite."""
+    h = murmur3_32(name.encode())
+    exponent = min(max((h >> 23) & 0xFF, 1), 254)
+    return (h & 0x807FFFFF) | (exponent << 23)
 
 
 def check_vector(scene, cube):

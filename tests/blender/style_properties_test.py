@@ -6,7 +6,9 @@ look, watercolor, is red (its layers' paint is from_material). Its
 material's limner panel is then set to watercolor with the built-in layers
 written out, both painted in French ultramarine; the .blend is saved and opened again, the settings must have
 survived, and the render must now be blue: the hue of ultramarine over white
-paper, as limner.paints() gives it, and no longer the base colour's red."""
+paper, as limner.paints() gives it, and no longer the base colour's red.
+Last, the cube object's own panel, watercolor in cadmium yellow, wins over
+its material's: the cube turns yellow."""
 import colorsys
 import os
 import pathlib
@@ -18,6 +20,7 @@ import bpy
 REPO = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO / "blender"))
 PAINT = "french_ultramarine"
+OBJECT_PAINT = "cadmium_yellow"
 WIDTH, HEIGHT = 64, 48
 
 
@@ -49,11 +52,21 @@ def main():
         assert [getattr(layer, layer.kind).paint for layer in layers] == [PAINT, PAINT], "the paints were not saved"
 
         blue = centre_hue(folder, "watercolor.png")
-        over_white = next(paint["over_white"] for paint in limner.paints() if paint["name"] == PAINT)
-        expected = colorsys.rgb_to_hsv(*(int(over_white[i:i + 2], 16) / 255 for i in (1, 3, 5)))[0]
+        expected = paint_hue(limner, PAINT)
         assert hue_distance(blue, expected) < 0.04, f"the cube should have {PAINT}'s hue {expected:.3f}, has {blue:.3f}"
+
+        # The object's own style wins over its material's.
+        cube = bpy.data.objects["Cube"]
+        cube.limner.look = "watercolor"
+        limner_render.GROUPS.fill_builtin_layers(cube.limner.watercolor)
+        for layer in cube.limner.watercolor.layers:
+            getattr(layer, layer.kind).paint = OBJECT_PAINT
+        yellow = centre_hue(folder, "object.png")
+        assert hue_distance(yellow, paint_hue(limner, OBJECT_PAINT)) < 0.04, \
+            f"the object's {OBJECT_PAINT} should win over the material's {PAINT}: hue {yellow:.3f}"
     print(f"limner style properties: the saved material paints the cube in {PAINT} (hue {blue:.3f}, "
-          f"the paint's {expected:.3f}; from_material's red was {red:.3f})")
+          f"the paint's {expected:.3f}; from_material's red was {red:.3f}); the object's own style, "
+          f"{OBJECT_PAINT}, wins (hue {yellow:.3f})")
 
 
 def set_up(scene):
@@ -84,6 +97,12 @@ def centre_hue(folder, name):
     hue, saturation, _ = colorsys.rgb_to_hsv(*mean)
     assert saturation > 0.2, f"the centre of {name} should be painted, is {mean}"
     return hue
+
+
+def paint_hue(limner, name):
+    """The hue of a unit layer of built-in paint `name` over white paper, as limner.paints() gives it."""
+    over_white = next(paint["over_white"] for paint in limner.paints() if paint["name"] == name)
+    return colorsys.rgb_to_hsv(*(int(over_white[i:i + 2], 16) / 255 for i in (1, 3, 5)))[0]
 
 
 def hue_distance(a, b):

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <map>
 
 namespace limner {
@@ -18,7 +19,47 @@ struct PairPierce {
   int pierce;
 };
 
+// Signed distances of a and b from the plane of `mesh`'s triangle placed by `to_world`; false if degenerate.
+bool plane_distances(const TriangleMesh& mesh, const Mat4f& to_world, int triangle, const Vec3f& a, const Vec3f& b,
+                     float& da, float& db) {
+  const Vec3i& corners = mesh.triangles[size_t(triangle)];
+  Vec3f p[3];
+  for (int k = 0; k < 3; ++k) p[k] = transform_point(to_world, mesh.positions[size_t(corners[k])]);
+  const Vec3f normal = (p[1] - p[0]).cross(p[2] - p[0]);
+  const float length = normal.norm();
+  if (!(length > 0.0f)) return false;
+  da = normal.dot(a - p[0]) / length;
+  db = normal.dot(b - p[0]) / length;
+  return true;
+}
+
 }  // namespace
+
+bool segment_crosses_surface(const PlacedEdges& other, int triangle, const Vec2f& barycentric, const Vec3f& a,
+                             const Vec3f& b, float tolerance) {
+  if (!other.mesh) return true;
+  float da = 0.0f, db = 0.0f;
+  if (!plane_distances(*other.mesh, other.object_to_world, triangle, a, b, da, db)) return false;
+  if (!((da < -tolerance && db > tolerance) || (da > tolerance && db < -tolerance))) return false;
+  if (!other.edges) return true;
+  // Side k runs from corner k to corner k + 1; on it the barycentric weight of the third corner is 0.
+  const float u = barycentric.x(), v = barycentric.y();
+  const float opposite[3] = {v, 1.0f - u - v, u};
+  constexpr float kOnEdge = 1e-4f;
+  for (int side = 0; side < 3; ++side) {
+    if (opposite[side] > kOnEdge) continue;
+    const size_t corner = size_t(3 * triangle + side);
+    if (corner >= other.edges->triangle_edges.size()) continue;
+    const FeatureEdge& edge = other.edges->edges[size_t(other.edges->triangle_edges[corner])];
+    const int beyond = edge.corner0 / 3 == triangle ? edge.corner1 : edge.corner0;
+    if (beyond < 0) continue;
+    float ea = 0.0f, eb = 0.0f;
+    if (plane_distances(*other.mesh, other.object_to_world, beyond / 3, a, b, ea, eb) &&
+        std::abs(ea) <= tolerance && std::abs(eb) <= tolerance)
+      return false;  // along the neighbouring face: touching it, not crossing
+  }
+  return true;
+}
 
 std::vector<IntersectionChain> extract_intersection_lines(const std::vector<PlacedEdges>& objects,
                                                           const std::vector<bool>& draws, const SegmentHits& hits,

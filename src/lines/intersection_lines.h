@@ -28,6 +28,17 @@ struct IntersectionChain {
   LineChain chain;            // world space; normals point toward `toward_eye` of each point
 };
 
+// Whether the world-space segment a–b, which meets `other`'s triangle at
+// `barycentric` (Embree's u, v), crosses its surface there rather than only
+// touching it: a and b lie on opposite sides of the triangle's plane, each
+// farther than `tolerance`, and where the meeting point is on the triangle's
+// edge, the segment does not lie in the plane of the face beyond that edge.
+// So an edge ending on another object (at its end point) or lying in its
+// face (two boxes sharing a face, along the face or across its rim) makes no
+// intersection line.
+bool segment_crosses_surface(const PlacedEdges& other, int triangle, const Vec2f& barycentric, const Vec3f& a,
+                             const Vec3f& b, float tolerance);
+
 // `draws[i]`: whether object i's lines include intersections (a curve is
 // found when either object draws them). `toward_eye(p)` gives the unit
 // direction from a world point to the eye, used as the visibility offset.

@@ -198,9 +198,8 @@ LineDrawing draw_scene_lines(const RenderScene& scene, const Camera& camera, int
         rays.fetch_add(1, std::memory_order_relaxed);
         const RayHit hit = embree.intersect(a, direction, t_near, length);
         if (!hit.hit) break;
-        // A mesh touching another at this edge's end point does not cross it there.
-        const bool at_end = hit.t < 1e-5f * scale || hit.t > length - 1e-5f * scale;
-        if (int(hit.instance) != object && !at_end)
+        if (int(hit.instance) != object &&
+            segment_crosses_surface(objects[hit.instance], int(hit.triangle), hit.barycentric, a, b, 1e-5f * scale))
           out.push_back({int(hit.instance), int(hit.triangle), a + hit.t * direction});
         t_near = hit.t + 1e-6f * scale + 1e-6f * hit.t;
       }

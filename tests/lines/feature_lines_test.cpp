@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 namespace limner {
 namespace {
@@ -241,6 +242,35 @@ TEST(FeatureLines, TwoInterpenetratingSpheresMeetInTheirRadicalPlane) {
     }
   }
   EXPECT_GT(visible, int(2.0f * 0.6614f * ppu * 0.9f));
+}
+
+// Two boxes touching along a face: every mesh edge of one that meets the
+// other does so at its end point (the shared face's plane), so nothing
+// crosses and there is no intersection line (the fix in c3f8f3e: a hit at an
+// edge's end is no crossing). The first box pushed 0.3 into the second does
+// cross it, in the square where the second's faces cut the first.
+int intersection_strokes(float offset_x, float offset_y, float offset_z) {
+  const std::string translate = "[" + std::to_string(offset_x) + ", " + std::to_string(offset_y) + ", " +
+                                std::to_string(offset_z) + "]";
+  const SceneDesc scene = scene_from_json(R"({
+    "render": {"width": 240, "height": 180, "spp": 1},
+    "camera": {"position": [3, 2.5, 5], "look_at": [0.75, 0, 0], "fov": 45},
+    "objects": [{"name": "a", "mesh": "builtin:cube", "style": "ink"},
+                {"name": "b", "mesh": "builtin:cube", "style": "ink", "transform": {"translate": )" + translate + R"(}}],
+    "styles": {"ink": {"look": "lines", "lines": {"hidden": {"style": "faint"}}}}
+  })");
+  const RenderScene render_scene(scene);
+  const LineDrawing drawing = draw_scene_lines(render_scene, render_scene.camera());
+  int count = 0;
+  for (const Stroke& stroke : drawing.strokes) count += stroke.type == LineType::Intersection;
+  return count;
+}
+
+TEST(FeatureLines, BoxesTouchingAlongAFaceHaveNoIntersectionLine) {
+  // builtin:cube is 1.5 on a side: a box moved by 1.5 along x shares the face x = 0.75.
+  EXPECT_EQ(intersection_strokes(1.5f, 0.0f, 0.0f), 0);     // face to face, corner to corner
+  EXPECT_EQ(intersection_strokes(1.5f, 0.4f, 0.3f), 0);     // offset: corners of each on the other's face
+  EXPECT_GT(intersection_strokes(1.2f, 0.4f, 0.3f), 0);     // pushed 0.3 in: they cross
 }
 
 }  // namespace

@@ -50,6 +50,12 @@ struct LineStyle {
   // Wobble: the stroke moves sideways by amplitude × noise(object-space point / scale).
   float wobble = 0.0f;                 // pixels
   float wobble_scale = 0.2f;           // object units
+  // Pal's noisy outline (painterly `outline.source: "lines"`, not a `lines`
+  // key): width × (1 + width_noise × noise(object point / (scale × object
+  // size))), noise in about [−1, 1], so the line thins and breaks as Pal's
+  // outline threshold ± noise does.
+  float width_noise = 0.0f;
+  float width_noise_scale = 0.08f;     // in object sizes (half the object's bounding box diagonal)
   // Sketchy overdraw: extra passes, each wobbled by its own noise.
   int overdraw = 0;
   float overdraw_offset = 1.0f;        // pixels

@@ -48,6 +48,9 @@ float surface_noise(const Vec3f& object_point, float scale, int pass) {
   return perlin_noise(Vec3f(object_point / scale + shift)) * 1.6f;
 }
 
+// The width noise's own noise, apart from the wobble's passes.
+constexpr int kWidthNoisePass = 101;
+
 struct RunStyle {
   float width;     // full width in pixels before taper and depth
   float opacity;
@@ -79,6 +82,10 @@ Stroke make_stroke(const std::vector<RunPoint>& points, bool closed, bool hidden
   stroke.widths.resize(n);
   for (size_t i = 0; i < n; ++i) {
     float width = run.width * points[i].width_scale;
+    if (style.width_noise > 0.0f)
+      width *= std::max(0.0f, 1.0f + style.width_noise * surface_noise(points[i].object_point,
+                                                                        style.width_noise_scale * context.object_size,
+                                                                        kWidthNoisePass + run.pass));
     if (style.depth > 0.0f && points[i].distance > 0.0f)
       width *= std::pow(context.object_distance / points[i].distance, style.depth);
     // A short stroke tapers over a third of its length at most, so it keeps a body.

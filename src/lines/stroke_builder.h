@@ -17,6 +17,7 @@ struct StrokeContext {
   int object = 0;
   float object_radius_pixels = 100.0f;  // the object's bounding-sphere radius on the film
   float object_distance = 1.0f;         // the object's centre from the eye
+  float object_size = 1.0f;             // half the object's bounding box diagonal, object space
   Rgb material_color = Rgb::Ones();     // the object's material's mean base colour (color_from material)
 };
 

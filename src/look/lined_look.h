@@ -18,6 +18,7 @@ class LinedLook final : public Look {
   std::vector<AovChannel> aov_channels() const override { return look_->aov_channels(); }
   std::vector<std::string> layer_names() const override { return look_->layer_names(); }
   void prepare(const PreparedObject& object) override { look_->prepare(object); }
+  float silhouette_reach_pixels() const override { return look_->silhouette_reach_pixels(); }
   void shade(const ShadingPoint& point, std::span<const LightSample> lights, ShadeResult& result) const override {
     look_->shade(point, lights, result);
   }

@@ -73,6 +73,11 @@ class Look {
   // per object before any shade() and may run concurrently for different objects.
   virtual void prepare(const PreparedObject& object) { (void)object; }
 
+  // How far from its objects' visible silhouette lines, in pixels, shade()
+  // needs to know the distance to them (ShadingPoint::silhouette_pixels);
+  // 0: never (the renderer then finds no silhouettes for it).
+  virtual float silhouette_reach_pixels() const { return 0.0f; }
+
   // Must be thread-safe and deterministic.
   virtual void shade(const ShadingPoint& point, std::span<const LightSample> lights,
                      ShadeResult& result) const = 0;

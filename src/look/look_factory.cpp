@@ -55,6 +55,10 @@ std::unique_ptr<Look> create_look(const std::string& look, const Parameters& par
     check_look_name(look, where);
   }
   params.finish();
+  // Painterly's outline drawn from the silhouette lines, unless the style's own `lines` draws them.
+  if (const auto* painterly = dynamic_cast<const PainterlyLook*>(created.get());
+      !lines && painterly && painterly->parameters().outline.source == EdgeSource::Lines)
+    lines = painterly_outline_style(painterly->parameters());
   if (lines && lines->any_enabled()) created = std::make_unique<LinedLook>(std::move(created), *lines);
   return created;
 }

@@ -267,7 +267,18 @@ void PainterlyLook::shade(const ShadingPoint& point, std::span<const LightSample
       near_silhouette = silhouette_distance(point, !point.front_facing) < p.silhouette_band * surface.size;
     return *near_silhouette;
   };
-  if (!(view_angle < threshold) && is_near_silhouette()) {
+  bool broken_edge = false;
+  if (p.underpainting.edge == EdgeSource::Lines) {
+    // Measured on the film from the silhouette lines: a band of constant width in pixels.
+    const float d = point.silhouette_pixels;
+    float band = p.underpainting.edge_width;
+    if (p.underpainting.edge_noise > 0.0f && std::abs(d - band) < p.underpainting.edge_noise)
+      band += p.underpainting.edge_noise * (2.0f * underpainting_noise_.evaluate(noise_point) - 1.0f);
+    broken_edge = d < band;
+  } else {
+    broken_edge = !(view_angle < threshold) && is_near_silhouette();
+  }
+  if (broken_edge) {
     // The broken edge: the canvas where nothing is behind, else what is behind.
     stack.coverage = 0.0f;
     stack.see_through = true;
@@ -298,10 +309,13 @@ void PainterlyLook::shade(const ShadingPoint& point, std::span<const LightSample
                                            : p.underpainting.color);
   stack.layers.push_back(PaintLayer{underpainting_color, p.underpainting.opacity});
   float outline_threshold = p.outline.threshold;
-  if (p.outline.noise > 0.0f && p.outline.opacity > 0.0f && std::abs(V_dot_N - outline_threshold) < p.outline.noise)
+  if (p.outline.source == EdgeSource::Normal && p.outline.noise > 0.0f && p.outline.opacity > 0.0f &&
+      std::abs(V_dot_N - outline_threshold) < p.outline.noise)
     outline_threshold += p.outline.noise * (2.0f * outline_noise_.evaluate(noise_point) - 1.0f);
+  // With `source: "lines"` the outline is the silhouette strokes drawn over the image (painterly_outline_style).
+  const bool normal_outline = p.outline.source == EdgeSource::Normal && p.outline.opacity > 0.0f;
   const float outline_alpha =
-      V_dot_N < outline_threshold && p.outline.opacity > 0.0f && is_near_silhouette() ? p.outline.opacity : 0.0f;
+      normal_outline && V_dot_N < outline_threshold && is_near_silhouette() ? p.outline.opacity : 0.0f;
   const PaintLayer outline_layer{cued(p.outline.color), outline_alpha};
   if (!p.outline.above_strokes || p.compositing == Compositing::KubelkaMunk) stack.layers.push_back(outline_layer);
   if (aov) {
@@ -478,6 +492,27 @@ void PainterlyLook::shade(const ShadingPoint& point, std::span<const LightSample
     stack.layers.insert(stack.layers.begin(), ground_layer);
     stack.compositing = Compositing::KubelkaMunk;
   }
+}
+
+float PainterlyLook::silhouette_reach_pixels() const {
+  const UnderpaintingParameters& u = parameters_.underpainting;
+  return u.edge == EdgeSource::Lines ? u.edge_width + u.edge_noise + 1.0f : 0.0f;
+}
+
+LineStyle painterly_outline_style(const PainterlyParameters& parameters) {
+  const OutlineParameters& outline = parameters.outline;
+  LineStyle style;
+  for (LineTypeStyle& type : style.types) type.enabled = false;
+  LineTypeStyle& silhouette = style.types[int(LineType::Silhouette) - 1];
+  silhouette.enabled = true;
+  silhouette.width = outline.width;
+  silhouette.color = outline.color;
+  silhouette.opacity = outline.opacity;
+  // V·N < threshold ± noise: the band's width varies by about ± noise/threshold of itself.
+  style.width_noise = outline.threshold > 0.0f ? std::min(outline.noise / outline.threshold, 2.0f) : 0.0f;
+  style.width_noise_scale = outline.noise_scale;
+  style.compositing = LineCompositing::Blend;
+  return style;
 }
 
 std::unique_ptr<Look> create_painterly_look(const Parameters& params, const LookContext& context) {

@@ -13,7 +13,9 @@
 // angle is painted): the distance to the silhouette along the surface is
 // estimated at the point as (V·N) / |∇(V·N)|, the gradient taken of the
 // interpolated shading normal over the hit triangle; where the normal does
-// not vary (a flat face) the distance is infinite;
+// not vary (a flat face) the distance is infinite. Or, by option, measured
+// from the silhouette lines (src/lines): the rim within a width in pixels of
+// them, and the outline drawn as their strokes;
 //   strokes 1..N   brush-stroke layers tiled k×k (stroke_layer.h), coloured
 //                  from base/diffuse/shadow colours by the light at the point
 //                  (the illuminance loop, Fig. 30), with colour jitter; each
@@ -25,6 +27,7 @@
 // layers of Kubelka–Munk paints (`compositing: "km"`).
 #pragma once
 
+#include "lines/line_style.h"
 #include "look/look.h"
 #include "look/painterly_parameters.h"
 #include "look/stroke_layer.h"
@@ -50,6 +53,8 @@ class PainterlyLook final : public Look {
   // error at the style naming the object.
   void prepare(const PreparedObject& object) override;
   void shade(const ShadingPoint& point, std::span<const LightSample> lights, ShadeResult& result) const override;
+  // With `underpainting.edge: "lines"`: the edge band's widest reach.
+  float silhouette_reach_pixels() const override;
 
   const PainterlyParameters& parameters() const { return parameters_; }
 
@@ -75,6 +80,12 @@ class PainterlyLook final : public Look {
   std::map<int, PreparedSurface> surfaces_;  // by object index; written only by prepare()
   int aov_floats_ = 0;
 };
+
+// Pal's outline as strokes (`outline.source: "lines"`): the silhouette lines
+// alone, outline.width pixels wide in the outline's colour and opacity, the
+// width varying with noise fixed to the surface as the V·N band's threshold
+// does.
+LineStyle painterly_outline_style(const PainterlyParameters& parameters);
 
 // The factory entry point: reads the parameters (context.scene supplies the
 // scene's paints and folder) and makes the look.

@@ -70,6 +70,10 @@ UvProjectionSpec read_uv(const Parameters& params) {
   return spec;
 }
 
+EdgeSource read_edge_source(const Parameters& params, const std::string& key) {
+  return params.get_choice(key, "normal", {"normal", "lines"}) == "lines" ? EdgeSource::Lines : EdgeSource::Normal;
+}
+
 UnderpaintingParameters read_underpainting(const Parameters& params, const Rgb& base_color) {
   UnderpaintingParameters p;
   p.color = params.get_color("color", painterly_underpainting_color_of(base_color));
@@ -77,6 +81,9 @@ UnderpaintingParameters read_underpainting(const Parameters& params, const Rgb& 
   p.threshold_degrees = params.get_float("threshold", p.threshold_degrees, 0.0f, 90.0f);
   p.noise_degrees = params.get_float("noise", p.noise_degrees, 0.0f, 90.0f);
   p.noise_scale = params.get_float("noise_scale", p.noise_scale, 1e-6f);
+  p.edge = read_edge_source(params, "edge");
+  p.edge_width = params.get_float("edge_width", p.edge_width, 0.0f, 1000.0f);
+  p.edge_noise = params.get_float("edge_noise", p.edge_noise, 0.0f, 1000.0f);
   params.finish();
   return p;
 }
@@ -89,6 +96,8 @@ OutlineParameters read_outline(const Parameters& params) {
   p.noise = params.get_float("noise", p.noise, 0.0f, 1.0f);
   p.noise_scale = params.get_float("noise_scale", p.noise_scale, 1e-6f);
   p.above_strokes = params.get_bool("above_strokes", p.above_strokes);
+  p.source = read_edge_source(params, "source");
+  p.width = params.get_float("width", p.width, 0.0f, 1000.0f);
   params.finish();
   return p;
 }

@@ -22,6 +22,10 @@ struct SceneDesc;
 
 enum class PaintedSides { Double, Single };
 
+// Where the broken edge and the outline are measured from: Pal's V·N at the
+// point, or the silhouette lines of the lines module (src/lines).
+enum class EdgeSource { Normal, Lines };
+
 // The underpainting: painted where the angle between V and N is below
 // threshold + noise (Pal 2004, Figs. 22–23); nothing is painted beyond it.
 struct UnderpaintingParameters {
@@ -30,6 +34,11 @@ struct UnderpaintingParameters {
   float threshold_degrees = 70.0f;  // [0, 90]
   float noise_degrees = 8.0f;       // ≥ 0: the threshold varies by ±noise
   float noise_scale = 0.15f;        // > 0, in object sizes (half the bounding box diagonal)
+  // `edge: "lines"`: bare (the broken edge) within edge_width ± edge_noise
+  // pixels of the object's visible silhouette lines, instead of beyond the angle.
+  EdgeSource edge = EdgeSource::Normal;
+  float edge_width = 6.0f;          // ≥ 0, pixels
+  float edge_noise = 3.0f;          // ≥ 0, pixels: the width varies by ± this
 };
 
 // The outline: where V·N < threshold + noise (Pal 2004, ch. III).
@@ -40,6 +49,10 @@ struct OutlineParameters {
   float noise = 0.12f;        // ≥ 0: the threshold varies by ±noise
   float noise_scale = 0.08f;  // > 0, in object sizes
   bool above_strokes = false; // the thesis paints it under the strokes
+  // `source: "lines"`: no V·N band; the silhouette lines drawn as strokes
+  // `width` pixels wide whose width varies by ± noise/threshold (Pal's noise).
+  EdgeSource source = EdgeSource::Normal;
+  float width = 3.0f;         // ≥ 0, pixels
 };
 
 struct StrokeJitter {

@@ -7,6 +7,7 @@
 #include "geometry/triangle_mesh.h"
 
 #include <cstdint>
+#include <limits>
 
 namespace limner {
 
@@ -40,6 +41,10 @@ struct ShadingPoint {
   bool has_material = false;
   Rgb base_color = Rgb::Ones();
   float alpha = 1.0f;
+  // Distance on the film, in pixels, to the nearest visible silhouette line
+  // of this object, up to its look's silhouette_reach_pixels(); infinite
+  // beyond it, and for looks that do not ask (render/scene_lines.h).
+  float silhouette_pixels = std::numeric_limits<float>::infinity();
 };
 
 struct LightSample {

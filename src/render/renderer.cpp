@@ -283,7 +283,7 @@ template <typename FirstSurface, typename EverySurface>
 bool shade_along_ray(const RenderScene& scene, const Camera& camera, const Ray& ray, const RenderOptions& options,
                      const Rgb& paper, ShadingPoint& point, ShadeResult& result, std::vector<LightSample>& lights,
                      const std::vector<int>& aov_size_of_object, bool see_through_shadows, uint64_t& shadow_rays,
-                     RaySample& sample,
+                     const std::vector<SilhouetteDistanceField>& silhouettes, RaySample& sample,
                      FirstSurface&& on_surface, EverySurface&& on_coverage) {
   sample = RaySample{};
   float transmittance = 1.0f;
@@ -304,6 +304,9 @@ bool shade_along_ray(const RenderScene& scene, const Camera& camera, const Ray& 
       if (!point.front_facing) continue;
     }
     if (!(point.alpha > 0.0f)) continue;  // a cut-out (MASK) or fully clear texel: nothing there
+    point.silhouette_pixels = std::numeric_limits<float>::infinity();
+    if (!silhouettes.empty() && !silhouettes[hit.instance].empty())
+      if (const std::optional<Vec2f> film = camera.project(point.P)) point.silhouette_pixels = silhouettes[hit.instance].at(*film);
     shadow_rays += sample_lights(scene, point.P, Ng_facing, lights, see_through_shadows);
     const Look& look = *scene.objects()[hit.instance].look;
     result.aov.assign(aov_size_of_object[hit.instance], 0.0f);
@@ -440,6 +443,8 @@ ImageBuffer render_image(const RenderScene& scene, const RenderOptions& options,
   const bool see_through_shadows = has_see_through_materials(scene);
   std::vector<int> aov_size_of_object;  // the look's AOV float count, per object (no map lookup per sample)
   for (const RenderObject& object : scene.objects()) aov_size_of_object.push_back(layout.look_aov_sizes.at(object.look));
+  // Painterly's broken edge measured from the silhouette lines needs them before shading.
+  const std::vector<SilhouetteDistanceField> silhouettes = silhouette_distance_fields(scene, camera, options.threads);
 
   for_each_tile(settings, options, [&](int x0, int y0, int x1, int y1, const auto& stopped) {
     ShadingPoint point;
@@ -461,7 +466,7 @@ ImageBuffer render_image(const RenderScene& scene, const RenderOptions& options,
           RaySample sample;
           const bool shaded = shade_along_ray(
               scene, camera, ray, options, settings.paper, point, result, lights, aov_size_of_object, see_through_shadows,
-              tile_shadow_rays, sample, [&](const ShadingPoint& first, const ShadeResult& shaded_result, const Look& look, const RayHit& hit) {
+              tile_shadow_rays, silhouettes, sample, [&](const ShadingPoint& first, const ShadeResult& shaded_result, const Look& look, const RayHit& hit) {
                 if (pixel.hits == 0) pixel.first_object = float(hit.instance + 1);
                 ++pixel.hits;
                 for (const AovRoute& route : layout.routes) {

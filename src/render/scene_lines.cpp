@@ -68,6 +68,7 @@ StrokeContext stroke_context(const RenderObject& object, int index, const FilmPr
   context.object_distance = camera.orthographic ? std::max(1e-6f, (center - camera.eye).dot(camera.direction))
                                                 : std::max(1e-6f, (center - camera.eye).norm());
   context.object_radius_pixels = radius / camera.footprint(context.object_distance);
+  context.object_size = std::max(0.5f * (upper - lower).norm(), 1e-20f);
   context.material_color = mean_base_color(object);
   return context;
 }
@@ -84,6 +85,40 @@ bool occludes(const RenderObject& object, const RayHit& hit) {
   const MaterialLookup lookup{object.prepared.render_mesh.get(), hit.triangle, hit.barycentric, &object.object_to_world,
                               0.0f};
   return material_base_color(*material, lookup).w() >= kOccludingAlpha;
+}
+
+// Quantitative invisibility against the scene's BVH: every surface crossed,
+// see-through ones (which do not count) included, up to a bound; `rays`
+// counts the rays cast.
+SurfaceCounter surface_counter(const RenderScene& scene, std::atomic<uint64_t>& rays) {
+  return [&scene, &rays](const Vec3f& origin, const Vec3f& target, int max) {
+    Vec3f direction = target - origin;
+    const float length = direction.norm();
+    if (!(length > 0.0f)) return 0;
+    direction /= length;
+    const float scale = scene.scene_scale();
+    int count = 0;
+    float t_near = 0.0f;
+    for (int surfaces = 0; count < max && surfaces < 4 * max; ++surfaces) {
+      rays.fetch_add(1, std::memory_order_relaxed);
+      const RayHit hit = scene.embree().intersect(origin, direction, t_near, length);
+      if (!hit.hit) break;
+      count += occludes(scene.objects()[hit.instance], hit);
+      t_near = hit.t + 1e-6f * scale + 1e-6f * hit.t;  // past this surface, toward the next
+    }
+    return count;
+  };
+}
+
+// The camera in `object`'s own space, where its lines are extracted.
+LineView object_view(const RenderObject& object, const FilmProjection& film) {
+  const Mat4f world_to_object = object.object_to_world.inverse();
+  LineView view;
+  view.eye = transform_point(world_to_object, film.eye);
+  view.orthographic = film.orthographic;
+  view.direction = transform_vector(world_to_object, film.direction);
+  view.mirrored = object.object_to_world.topLeftCorner<3, 3>().determinant() < 0.0f;
+  return view;
 }
 
 // The light reaching a line's point as a fraction of what would reach it
@@ -142,23 +177,7 @@ LineDrawing draw_scene_lines(const RenderScene& scene, const Camera& camera, int
   const EmbreeScene& embree = scene.embree();
   const float scale = scene.scene_scale();
   std::atomic<uint64_t> rays{0};
-  const SurfaceCounter count_surfaces = [&](const Vec3f& origin, const Vec3f& target, int max) {
-    Vec3f direction = target - origin;
-    const float length = direction.norm();
-    if (!(length > 0.0f)) return 0;
-    direction /= length;
-    int count = 0;
-    float t_near = 0.0f;
-    // Every surface crossed, see-through ones (which do not count) included, up to a bound.
-    for (int surfaces = 0; count < max && surfaces < 4 * max; ++surfaces) {
-      rays.fetch_add(1, std::memory_order_relaxed);
-      const RayHit hit = embree.intersect(origin, direction, t_near, length);
-      if (!hit.hit) break;
-      count += occludes(scene.objects()[hit.instance], hit);
-      t_near = hit.t + 1e-6f * scale + 1e-6f * hit.t;  // past this surface, toward the next
-    }
-    return count;
-  };
+  const SurfaceCounter count_surfaces = surface_counter(scene, rays);
 
   double extraction = 0.0, visibility = 0.0;
   std::map<std::pair<const TriangleMesh*, float>, FeatureEdges> edges_of;
@@ -260,12 +279,7 @@ LineDrawing draw_scene_lines(const RenderScene& scene, const Camera& camera, int
       const TriangleMesh& mesh = *object.prepared.render_mesh;
       auto start = std::chrono::steady_clock::now();
       const FeatureEdges& edges = edges_for(mesh, style->crease_angle_degrees);
-      const Mat4f world_to_object = object.object_to_world.inverse();
-      LineView view;
-      view.eye = transform_point(world_to_object, film.eye);
-      view.orthographic = film.orthographic;
-      view.direction = transform_vector(world_to_object, film.direction);
-      view.mirrored = object.object_to_world.topLeftCorner<3, 3>().determinant() < 0.0f;
+      const LineView view = object_view(object, film);
       EnabledLineTypes enabled;
       enabled.silhouette = style->of(LineType::Silhouette).enabled;
       enabled.crease = style->of(LineType::Crease).enabled;
@@ -307,6 +321,54 @@ LineDrawing draw_scene_lines(const RenderScene& scene, const Camera& camera, int
     stats->visibility_rays = rays;
   }
   return drawing;
+}
+
+std::vector<SilhouetteDistanceField> silhouette_distance_fields(const RenderScene& scene, const Camera& camera,
+                                                                int threads) {
+  std::vector<float> reach;
+  for (const RenderObject& object : scene.objects()) reach.push_back(object.look ? object.look->silhouette_reach_pixels() : 0.0f);
+  if (std::none_of(reach.begin(), reach.end(), [](float r) { return r > 0.0f; })) return {};
+  std::vector<SilhouetteDistanceField> fields(scene.objects().size());
+  const FilmProjection film = film_projection(camera);
+  std::atomic<uint64_t> rays{0};
+  const SurfaceCounter count_surfaces = surface_counter(scene, rays);
+  std::map<const TriangleMesh*, FeatureEdges> edges_of;
+  auto work = [&] {
+    for (size_t index = 0; index < scene.objects().size(); ++index) {
+      if (!(reach[index] > 0.0f)) continue;
+      const RenderObject& object = scene.objects()[index];
+      const TriangleMesh& mesh = *object.prepared.render_mesh;
+      auto found = edges_of.find(&mesh);
+      // The crease angle does not change silhouettes.
+      if (found == edges_of.end()) found = edges_of.emplace(&mesh, build_feature_edges(mesh, 40.0f)).first;
+      EnabledLineTypes only_silhouettes;
+      only_silhouettes.crease = only_silhouettes.border = only_silhouettes.material = false;
+      const std::vector<LineChain> chains =
+          extract_feature_lines(mesh, found->second, object_view(object, film), only_silhouettes);
+      std::vector<std::vector<SampledChain>> sampled(chains.size());
+      tbb::parallel_for(size_t(0), chains.size(), [&](size_t c) {
+        throw_if_stop_requested();
+        sampled[c] = sample_chain_visibility(chains[c], object.object_to_world, film, count_surfaces,
+                                             scene.scene_scale());
+      });
+      // Segments between visible samples, in chain order (the least distance does not depend on it).
+      SilhouetteDistanceField field(camera.width(), camera.height(), reach[index]);
+      for (const std::vector<SampledChain>& pieces : sampled)
+        for (const SampledChain& piece : pieces) {
+          const std::vector<ChainSample>& samples = piece.samples;
+          const size_t n = samples.size();
+          for (size_t i = 0; i + 1 < n + (piece.closed ? 1 : 0); ++i) {
+            const ChainSample& a = samples[i];
+            const ChainSample& b = samples[(i + 1) % n];
+            if (a.invisibility == 0 && b.invisibility == 0) field.add_segment(a.film, b.film);
+          }
+        }
+      fields[index] = std::move(field);
+    }
+  };
+  if (threads > 0) tbb::task_arena(threads).execute(work);
+  else work();
+  return fields;
 }
 
 }  // namespace limner

@@ -4,6 +4,7 @@
 // and, at the very end of render_image, composited over the finished film.
 #pragma once
 
+#include "lines/silhouette_distance.h"
 #include "lines/stroke.h"
 #include "render/render_scene.h"
 
@@ -28,5 +29,11 @@ struct LineDrawingStats {
 // The strokes of every object drawn with lines, seen by `camera`, in object order.
 LineDrawing draw_scene_lines(const RenderScene& scene, const Camera& camera, int threads = 0,
                              LineDrawingStats* stats = nullptr);
+
+// Per object, the film distance to its visible silhouette lines, for the
+// objects whose look asks for it (Look::silhouette_reach_pixels() > 0;
+// others get an empty field); an empty vector when no look asks.
+std::vector<SilhouetteDistanceField> silhouette_distance_fields(const RenderScene& scene, const Camera& camera,
+                                                                int threads = 0);
 
 }  // namespace limner

@@ -57,6 +57,7 @@ LineStyle read_line_style(const Parameters& params, LineCompositing compositing,
   style.taper = params.get_float("taper", style.taper, 0.0f, 10000.0f);
   style.depth = params.get_float("depth", style.depth, 0.0f, 4.0f);
   style.shadow = params.get_float("shadow", style.shadow, 0.0f, 100.0f);
+  style.curvature = params.get_float("curvature", style.curvature, -4.0f, 4.0f);
   for (int t = 0; t < kLineTypeCount; ++t) {
     const char* name = kLineTypeNames[t];
     const LineType type = LineType(t + 1);

@@ -42,6 +42,10 @@ struct LineStyle {
   float taper = 0.0f;                  // pixels over which each end thins to nothing
   float depth = 0.0f;                  // width × (object distance / point distance)^depth
   float shadow = 0.0f;                 // width × (1 + shadow × (1 − the light reaching the point, 0…1)): thicker in shadow
+  // Width by curvature: width × clamp((κ·R)^curvature, ¼, 4), κ the
+  // curvature of the line on the film, R the object's radius on the film:
+  // > 0 thicker where the line bends, < 0 where it runs straight.
+  float curvature = 0.0f;
   // Hidden lines (quantitative invisibility > 0).
   HiddenLines hidden = HiddenLines::None;
   float hidden_opacity = 0.35f;        // dashed and faint: opacity × this

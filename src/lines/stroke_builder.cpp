@@ -2,6 +2,7 @@
 
 #include "texture/perlin_noise.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace limner {
@@ -51,6 +52,43 @@ float surface_noise(const Vec3f& object_point, float scale, int pass) {
 // The width noise's own noise, apart from the wobble's passes.
 constexpr int kWidthNoisePass = 101;
 
+// Width by curvature: the curvature is that of the circle through the
+// points kCurvatureReach pixels before and after along the line (one-sided
+// near an open end), so pixel steps and mesh facets do not make it noisy;
+// the factor is bounded to [1/kCurvatureBound, kCurvatureBound].
+constexpr float kCurvatureReach = 8.0f;
+constexpr float kCurvatureBound = 4.0f;
+
+// The film point at arc length `at` along `points` (arc lengths `s`; a
+// closed line wraps through its closing segment of length `closing`).
+Vec2f point_at_length(const std::vector<RunPoint>& points, const std::vector<float>& s, float at, bool closed,
+                      float closing) {
+  const float length = s.back() + (closed ? closing : 0.0f);
+  if (closed && length > 0.0f) at = std::fmod(std::fmod(at, length) + length, length);
+  else at = std::clamp(at, 0.0f, s.back());
+  if (at >= s.back()) {  // on the closing segment (or the open end)
+    const float t = closing > 0.0f && closed ? (at - s.back()) / closing : 0.0f;
+    return points.back().film + t * (points.front().film - points.back().film);
+  }
+  const size_t i = size_t(std::upper_bound(s.begin(), s.end(), at) - s.begin());  // s[i − 1] ≤ at < s[i]
+  const float span = s[i] - s[i - 1];
+  const float t = span > 0.0f ? (at - s[i - 1]) / span : 0.0f;
+  return points[i - 1].film + t * (points[i].film - points[i - 1].film);
+}
+
+// κ of the circle through a, b, c: 2·|(b − a) × (c − b)| / (|b − a|·|c − b|·|c − a|).
+float circle_curvature(const Vec2f& a, const Vec2f& b, const Vec2f& c) {
+  const Vec2f ab = b - a, bc = c - b, ac = c - a;
+  const float denominator = ab.norm() * bc.norm() * ac.norm();
+  if (!(denominator > 0.0f)) return 0.0f;
+  return 2.0f * std::abs(ab.x() * bc.y() - ab.y() * bc.x()) / denominator;
+}
+
+float curvature_factor(float curvature, float radius_pixels, float exponent) {
+  const float relative = std::max(curvature * radius_pixels, 1e-3f);
+  return std::clamp(std::pow(relative, exponent), 1.0f / kCurvatureBound, kCurvatureBound);
+}
+
 struct RunStyle {
   float width;     // full width in pixels before taper and depth
   float opacity;
@@ -78,6 +116,7 @@ Stroke make_stroke(const std::vector<RunPoint>& points, bool closed, bool hidden
   const size_t n = points.size();
   const std::vector<float> s = arc_lengths(points);
   const float length = s.empty() ? 0.0f : s.back();
+  const float closing = n >= 2 ? (points.front().film - points.back().film).norm() : 0.0f;
   stroke.points.resize(n);
   stroke.widths.resize(n);
   for (size_t i = 0; i < n; ++i) {
@@ -86,6 +125,12 @@ Stroke make_stroke(const std::vector<RunPoint>& points, bool closed, bool hidden
       width *= std::max(0.0f, 1.0f + style.width_noise * surface_noise(points[i].object_point,
                                                                         style.width_noise_scale * context.object_size,
                                                                         kWidthNoisePass + run.pass));
+    if (style.curvature != 0.0f && n >= 3) {
+      const Vec2f before = point_at_length(points, s, s[i] - kCurvatureReach, closed, closing);
+      const Vec2f after = point_at_length(points, s, s[i] + kCurvatureReach, closed, closing);
+      width *= curvature_factor(circle_curvature(before, points[i].film, after), context.object_radius_pixels,
+                                style.curvature);
+    }
     if (style.depth > 0.0f && points[i].distance > 0.0f)
       width *= std::pow(context.object_distance / points[i].distance, style.depth);
     // A short stroke tapers over a third of its length at most, so it keeps a body.

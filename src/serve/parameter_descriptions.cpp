@@ -378,6 +378,9 @@ std::vector<Row> line_rows() {
         D(p + ".taper", "Each stroke thins to nothing over this many pixels at its ends.").slider(0, 100, 0.5),
         D(p + ".depth", "Width × (object distance / point distance)^depth: nearer is thicker.").slider(0, 4, 0.05),
         D(p + ".shadow", "Width × (1 + shadow × (1 − the light reaching the line)): thicker in shadow.").slider(0, 4, 0.05),
+        D(p + ".curvature", "Width × (line curvature × object radius)^curvature, within ¼–4: > 0 thicker where the "
+                            "line bends, < 0 where it runs straight.")
+            .slider(-2, 2, 0.05),
         D(p + ".hidden", "Lines behind surfaces (quantitative invisibility above 0)."),
         D(p + ".hidden.style", "none (not drawn), dashed or faint."),
         D(p + ".hidden.opacity", "Hidden lines' opacity, times the line's.").slider(0, 1, 0.01),

@@ -10,9 +10,11 @@ namespace {
 
 constexpr const char* kDefaultLinePaint = "burnt_umber";
 
-// Suggestive contours cost a curvature estimate and are a matter of taste: off
-// unless asked for. Every other type is on.
-bool enabled_by_default(LineType type) { return type != LineType::Suggestive; }
+// Suggestive contours, ridges and valleys cost a curvature estimate and are a
+// matter of taste: off unless asked for. Every other type is on.
+bool enabled_by_default(LineType type) {
+  return type != LineType::Suggestive && type != LineType::Ridge && type != LineType::Valley;
+}
 
 // A line type's own object: its keys default to the shared ones.
 LineTypeStyle read_type_style(const Parameters& params, const LineTypeStyle& shared, LineType type, LineStyle& style) {
@@ -23,6 +25,9 @@ LineTypeStyle read_type_style(const Parameters& params, const LineTypeStyle& sha
   result.opacity = params.get_float("opacity", shared.opacity, 0.0f, 1.0f);
   if (type == LineType::Suggestive)
     style.suggestive_threshold = params.get_float("threshold", style.suggestive_threshold, 0.0f, 1e6f);
+  if (type == LineType::Ridge) style.ridge_threshold = params.get_float("threshold", style.ridge_threshold, 0.0f, 1e6f);
+  if (type == LineType::Valley)
+    style.valley_threshold = params.get_float("threshold", style.valley_threshold, 0.0f, 1e6f);
   params.finish();
   return result;
 }

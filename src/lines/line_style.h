@@ -67,7 +67,13 @@ struct LineStyle {
   Paint paint;                         // Kubelka–Munk: the line's pigment
   float thickness = 1.0f;              // Kubelka–Munk: the paint thickness of a fully covered pixel
 
-  LineStyle() { types[int(LineType::Suggestive) - 1].enabled = false; }  // off unless asked for (line_parameters.cpp)
+  // Ridges and valleys: the least |principal curvature| drawn, × the object's bounding radius (dimensionless).
+  float ridge_threshold = 4.0f;
+  float valley_threshold = 4.0f;
+
+  LineStyle() {  // off unless asked for (line_parameters.cpp)
+    for (const LineType type : {LineType::Suggestive, LineType::Ridge, LineType::Valley}) types[int(type) - 1].enabled = false;
+  }
 
   const LineTypeStyle& of(LineType type) const { return types[int(type) - 1]; }
   bool any_enabled() const {

@@ -14,11 +14,13 @@ enum class LineType : int {
   Intersection = 4,  // where the surfaces of two objects cross
   Suggestive = 5,    // suggestive contours: κ_r = 0 and D_w κ_r > 0 (DeCarlo et al. 2003)
   Material = 6,      // an edge two objects of different materials share
+  Ridge = 7,         // k1 > |k2| and maximal along d1 (Ohtake et al. 2004): convex crests
+  Valley = 8,        // k2 < −|k1| and minimal along d2: concave troughs
 };
 
-inline constexpr int kLineTypeCount = 6;
+inline constexpr int kLineTypeCount = 8;
 inline constexpr std::array<const char*, kLineTypeCount> kLineTypeNames = {
-    "silhouette", "crease", "border", "intersection", "suggestive", "material"};
+    "silhouette", "crease", "border", "intersection", "suggestive", "material", "ridge", "valley"};
 
 inline const char* line_type_name(LineType type) { return kLineTypeNames[int(type) - 1]; }
 

@@ -1,6 +1,7 @@
 #include "lines/suggestive_contours.h"
 
 #include "lines/segment_chaining.h"
+#include "lines/triangle_gradient.h"
 
 namespace limner {
 
@@ -68,16 +69,11 @@ std::vector<LineChain> extract_suggestive_contours(const TriangleMesh& mesh, con
     if (!front[size_t(w[0])] || !front[size_t(w[1])] || !front[size_t(w[2])]) continue;
     const bool positive[3] = {kr[size_t(w[0])] >= 0.0f, kr[size_t(w[1])] >= 0.0f, kr[size_t(w[2])] >= 0.0f};
     if (positive[0] == positive[1] && positive[1] == positive[2]) continue;
-    // ∇κ_r of the linear interpolant: Σ κ_i (N × e_i) / 2A over the edges e_i opposite each vertex.
-    const Vec3f& p0 = position[size_t(w[0])];
-    const Vec3f& p1 = position[size_t(w[1])];
-    const Vec3f& p2 = position[size_t(w[2])];
-    const Vec3f area_normal = (p1 - p0).cross(p2 - p0);
-    const float twice_area = area_normal.norm();
-    if (!(twice_area > 0.0f)) continue;
-    const Vec3f N = area_normal / twice_area;
-    const Vec3f gradient = ((kr[size_t(w[1])] - kr[size_t(w[0])]) * N.cross(p0 - p2) +
-                            (kr[size_t(w[2])] - kr[size_t(w[0])]) * N.cross(p1 - p0)) / twice_area;
+    // ∇κ_r of the linear interpolant.
+    Vec3f gradient, N;
+    if (!triangle_gradient(position[size_t(w[0])], position[size_t(w[1])], position[size_t(w[2])], kr[size_t(w[0])],
+                           kr[size_t(w[1])], kr[size_t(w[2])], gradient, N))
+      continue;
     LineSegment segment{};
     segment.type = LineType::Suggestive;
     int found = 0;

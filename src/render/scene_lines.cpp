@@ -5,6 +5,7 @@
 #include "lines/feature_lines.h"
 #include "lines/intersection_lines.h"
 #include "lines/line_visibility.h"
+#include "lines/ridges_valleys.h"
 #include "lines/shared_borders.h"
 #include "lines/stroke_builder.h"
 #include "lines/suggestive_contours.h"
@@ -295,6 +296,17 @@ LineDrawing draw_scene_lines(const RenderScene& scene, const Camera& camera, int
             mesh, edges, curvature_for(mesh, edges), view, style->suggestive_threshold / (radius * radius));
         chains.insert(chains.end(), std::make_move_iterator(suggestive.begin()),
                       std::make_move_iterator(suggestive.end()));
+      }
+      const bool ridges = style->of(LineType::Ridge).enabled, valleys = style->of(LineType::Valley).enabled;
+      if (ridges || valleys) {
+        // The thresholds are relative to the object's size: curvature scales as 1/length.
+        Vec3f lower, upper;
+        mesh.bounds(lower, upper);
+        const float radius = std::max(0.5f * (upper - lower).norm(), 1e-20f);
+        std::vector<LineChain> found = extract_ridges_and_valleys(
+            mesh, edges, curvature_for(mesh, edges), ridges ? style->ridge_threshold / radius : -1.0f,
+            valleys ? style->valley_threshold / radius : -1.0f);
+        chains.insert(chains.end(), std::make_move_iterator(found.begin()), std::make_move_iterator(found.end()));
       }
       extraction += seconds_since(start);
 

@@ -402,6 +402,9 @@ std::vector<Row> line_rows() {
         {"suggestive", "suggestive contours (DeCarlo et al. 2003): where the radial curvature is zero and grows "
                        "toward the eye; off by default."},
         {"material", "edges this object shares with an object of another material (glTF primitives, OBJ groups)."},
+        {"ridge", "ridges (Ohtake et al. 2004): convex crests where the larger curvature is greatest across them; "
+                  "off by default."},
+        {"valley", "valleys: concave troughs where the smaller curvature is least across them; off by default."},
     };
     for (const auto& [type, what] : types) {
       const std::string t = p + "." + type;
@@ -415,6 +418,12 @@ std::vector<Row> line_rows() {
                            "Suggestive contours: the least derivative of the radial curvature drawn, times the "
                            "object's radius squared; higher keeps only the strongest.")
                              .slider(0, 20, 0.05));
+    look_lines.push_back(D(p + ".ridge.threshold",
+                           "Ridges: the least principal curvature drawn, times the object's radius; a sphere's is 1.")
+                             .slider(0, 50, 0.1));
+    look_lines.push_back(D(p + ".valley.threshold",
+                           "Valleys: the least (concave) principal curvature drawn, times the object's radius.")
+                             .slider(0, 50, 0.1));
     look_lines.push_back(D(p + ".paint", "Watercolor: the line's pigment, glazed by Kubelka–Munk over the finished painting.")
                              .type("paint", "\"burnt_umber\""));
     look_lines.push_back(

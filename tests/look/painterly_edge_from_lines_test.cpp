@@ -99,5 +99,33 @@ TEST(PainterlyEdgeFromLines, TheOutlineFromTheLinesIsTheSilhouetteDrawnAsPalsNoi
     for (int x = 0; x < kSize; ++x) ASSERT_EQ(image.at(x, y, alpha), 0.0f) << x << "," << y;
 }
 
+TEST(PainterlyEdgeFromLines, IdenticalForAnyThreadCount) {
+  // Two spheres, one partly in front of the other: each rim follows its own visible silhouette.
+  const SceneDesc desc = scene_from_json(R"({
+    "render": {"width": 120, "height": 90, "spp": 2, "background_alpha": 0},
+    "camera": {"position": [0.4, 0.6, 5], "look_at": [0, 0, 0], "fov": 40},
+    "lights": [{"type": "directional", "direction": [-1, -1, -1]}],
+    "objects": [{"mesh": "builtin:sphere", "style": "paint"},
+                {"mesh": "builtin:sphere", "style": "paint", "transform": {"translate": [0.9, 0.2, 1], "scale": 0.6}}],
+    "styles": {"paint": {"look": "painterly", "underpainting": {"edge": "lines", "edge_width": 4, "edge_noise": 2},
+                         "outline": {"source": "lines"}}}
+  })");
+  const RenderScene scene(desc);  // keeps a reference to desc
+  RenderOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  one.aovs = two.aovs = {"objectid"};
+  const ImageBuffer a = render_image(scene, one), b = render_image(scene, two);
+  ASSERT_EQ(a.width(), b.width());
+  const int id = a.channel_index("objectid");
+  int bare = 0;  // pixels of a sphere left bare: the rims are there
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x) {
+      for (int c = 0; c < a.channel_count(); ++c) ASSERT_EQ(a.at(x, y, c), b.at(x, y, c)) << x << "," << y << " channel " << c;
+      bare += a.at(x, y, id) > 0.0f && a.at(x, y, 3) == 0.0f;
+    }
+  EXPECT_GT(bare, 50);
+}
+
 }  // namespace
 }  // namespace limner

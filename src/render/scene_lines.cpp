@@ -5,6 +5,7 @@
 #include "lines/feature_lines.h"
 #include "lines/intersection_lines.h"
 #include "lines/line_visibility.h"
+#include "lines/mesh_orientation.h"
 #include "lines/ridges_valleys.h"
 #include "lines/shared_borders.h"
 #include "lines/stroke_builder.h"
@@ -20,6 +21,8 @@
 #include <atomic>
 #include <chrono>
 #include <map>
+#include <optional>
+#include <memory>
 
 namespace limner {
 
@@ -194,6 +197,17 @@ LineDrawing draw_scene_lines(const RenderScene& scene, const Camera& camera, int
     if (found == curvature_of.end()) found = curvature_of.emplace(&mesh, welded_curvature(mesh, edges)).first;
     return found->second;
   };
+  // Inside-out closed meshes, turned outward for their own lines (mesh_orientation.h).
+  std::map<const TriangleMesh*, std::unique_ptr<TriangleMesh>> turned;
+  auto outward = [&](const TriangleMesh& mesh) -> const TriangleMesh& {
+    auto found = turned.find(&mesh);
+    if (found == turned.end()) {
+      std::unique_ptr<TriangleMesh> copy;
+      if (is_inside_out(mesh, edges_for(mesh, 40.0f))) copy = std::make_unique<TriangleMesh>(turned_outward(mesh));
+      found = turned.emplace(&mesh, std::move(copy)).first;
+    }
+    return found->second ? *found->second : mesh;
+  };
   std::vector<std::vector<int>> partners;  // per object and edge: the object sharing that border, −1 none
   // Intersection curves between objects, drawn in the style of the first of the two that asks for them.
   auto draw_intersections = [&] {
@@ -277,8 +291,8 @@ LineDrawing draw_scene_lines(const RenderScene& scene, const Camera& camera, int
       const RenderObject& object = scene.objects()[index];
       const LineStyle* style = line_style_of(object.look);
       if (!style) continue;
-      const TriangleMesh& mesh = *object.prepared.render_mesh;
       auto start = std::chrono::steady_clock::now();
+      const TriangleMesh& mesh = outward(*object.prepared.render_mesh);
       const FeatureEdges& edges = edges_for(mesh, style->crease_angle_degrees);
       const LineView view = object_view(object, film);
       EnabledLineTypes enabled;
@@ -349,14 +363,23 @@ std::vector<SilhouetteDistanceField> silhouette_distance_fields(const RenderScen
     for (size_t index = 0; index < scene.objects().size(); ++index) {
       if (!(reach[index] > 0.0f)) continue;
       const RenderObject& object = scene.objects()[index];
-      const TriangleMesh& mesh = *object.prepared.render_mesh;
-      auto found = edges_of.find(&mesh);
+      const TriangleMesh& rendered = *object.prepared.render_mesh;
       // The crease angle does not change silhouettes.
-      if (found == edges_of.end()) found = edges_of.emplace(&mesh, build_feature_edges(mesh, 40.0f)).first;
+      auto edges_of_mesh = [&](const TriangleMesh& mesh) -> const FeatureEdges& {
+        auto found = edges_of.find(&mesh);
+        if (found == edges_of.end()) found = edges_of.emplace(&mesh, build_feature_edges(mesh, 40.0f)).first;
+        return found->second;
+      };
+      std::unique_ptr<TriangleMesh> turned;
+      if (is_inside_out(rendered, edges_of_mesh(rendered))) turned = std::make_unique<TriangleMesh>(turned_outward(rendered));
+      const TriangleMesh& mesh = turned ? *turned : rendered;
+      std::optional<FeatureEdges> turned_edges;  // not cached: the copy's address may come again
+      if (turned) turned_edges = build_feature_edges(mesh, 40.0f);
+      const FeatureEdges& silhouette_edges = turned ? *turned_edges : edges_of_mesh(mesh);
       EnabledLineTypes only_silhouettes;
       only_silhouettes.crease = only_silhouettes.border = only_silhouettes.material = false;
       const std::vector<LineChain> chains =
-          extract_feature_lines(mesh, found->second, object_view(object, film), only_silhouettes);
+          extract_feature_lines(mesh, silhouette_edges, object_view(object, film), only_silhouettes);
       std::vector<std::vector<SampledChain>> sampled(chains.size());
       tbb::parallel_for(size_t(0), chains.size(), [&](size_t c) {
         throw_if_stop_requested();

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <string>
 
 namespace limner {
@@ -271,6 +272,29 @@ TEST(FeatureLines, BoxesTouchingAlongAFaceHaveNoIntersectionLine) {
   EXPECT_EQ(intersection_strokes(1.5f, 0.0f, 0.0f), 0);     // face to face, corner to corner
   EXPECT_EQ(intersection_strokes(1.5f, 0.4f, 0.3f), 0);     // offset: corners of each on the other's face
   EXPECT_GT(intersection_strokes(1.2f, 0.4f, 0.3f), 0);     // pushed 0.3 in: they cross
+}
+
+// A closed mesh wound inside out (its faces and normals inward, as some
+// exporters write them) has the same lines as the mesh wound outward: the
+// sphere's silhouette, visible, on the analytic circle (mesh_orientation.h).
+TEST(FeatureLines, AnInsideOutSphereHasTheSameVisibleSilhouette) {
+  SceneDesc scene = scene_from_json(R"({
+    "render": {"width": 200, "height": 200, "spp": 1},
+    "camera": {"type": "orthographic", "height": 3, "position": [0, 0, 5], "look_at": [0, 0, 0]},
+    "objects": [{"mesh": "builtin:sphere", "subdivision": 1, "style": "ink", "transform": {"rotate": [17, 0, 0]}}],
+    "styles": {"ink": {"look": "lines", "lines": {"hidden": {"style": "faint"}}}}
+  })");
+  auto inside_out = std::make_shared<TriangleMesh>(*scene.objects[0].mesh);
+  for (Vec3i& t : inside_out->triangles) std::swap(t[1], t[2]);
+  for (Vec3f& n : inside_out->normals) n = -n;
+  scene.objects[0].mesh = inside_out;
+  const RenderScene render_scene(scene);
+  const LineDrawing drawing = draw_scene_lines(render_scene, render_scene.camera());
+  ASSERT_EQ(drawing.strokes.size(), 1u);
+  const Stroke& stroke = drawing.strokes[0];
+  EXPECT_FALSE(stroke.hidden);
+  EXPECT_TRUE(stroke.closed);
+  for (const Vec2f& p : stroke.points) EXPECT_NEAR((p - Vec2f(100.0f, 100.0f)).norm(), 200.0f / 3.0f, 0.5f);
 }
 
 }  // namespace

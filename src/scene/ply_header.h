@@ -47,4 +47,9 @@ std::optional<PlyHeader> read_ply_header(const std::filesystem::path& file);
 TriangleMesh read_ply_triangle_strips(const std::filesystem::path& file, const PlyHeader& header,
                                       const SourceLocation& where);
 
+// Walks the data of a PLY file that has a `face` element and throws BadInput
+// at `where` for what Assimp 5.2 would abort or read past on: data shorter than
+// the header says, a face with no vertices, a vertex index out of range.
+void check_ply_faces(const std::filesystem::path& file, const PlyHeader& header, const SourceLocation& where);
+
 }  // namespace limner

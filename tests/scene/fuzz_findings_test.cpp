@@ -10,6 +10,8 @@
 
 #include <fstream>
 #include <iterator>
+#include <string>
+#include <vector>
 
 namespace limner {
 namespace {
@@ -28,24 +30,38 @@ fs::path mesh_reproducer(const std::string& reproducer, const std::string& name)
   return folder / name;
 }
 
+// Importing `file` is a BadInput error at scene.json:`line` whose message
+// holds each of `fragments`.
+void expect_located_input_error(const fs::path& file, int line, const std::vector<std::string>& fragments) {
+  SourceLocation where;
+  where.file = "scene.json";
+  where.line = line;
+  try {
+    import_mesh_file(file, where);
+    ADD_FAILURE() << file << " was imported";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.kind(), ErrorKind::BadInput);
+    EXPECT_EQ(error.where().file, "scene.json");
+    EXPECT_EQ(error.where().line, line);
+    for (const std::string& fragment : fragments)
+      EXPECT_NE(error.message().find(fragment), std::string::npos) << error.message();
+  }
+  fs::remove_all(file.parent_path());
+}
+
 // An ASCII STL whose vertex line holds NUL bytes: Assimp throws (and, inside
 // libassimp, leaks what it had read: fuzz/sanitizers/lsan.supp); limner
 // reports it at the scene's location, naming the file.
 TEST(FuzzFindings, BrokenAsciiStlIsALocatedInputError) {
-  const fs::path file = mesh_reproducer("assimp-stl-leak", "broken.stl");
-  SourceLocation where;
-  where.file = "scene.json";
-  where.line = 3;
-  try {
-    import_mesh_file(file, where);
-    ADD_FAILURE() << "a broken STL was imported";
-  } catch (const Error& error) {
-    EXPECT_EQ(error.kind(), ErrorKind::BadInput);
-    EXPECT_EQ(error.where().file, "scene.json");
-    EXPECT_EQ(error.where().line, 3);
-    EXPECT_NE(error.message().find("broken.stl"), std::string::npos) << error.message();
-  }
-  fs::remove_all(file.parent_path());
+  expect_located_input_error(mesh_reproducer("assimp-stl-leak", "broken.stl"), 3, {"broken.stl"});
+}
+
+// A binary PLY whose first face has no vertices (its data shifted by a
+// mutation): Assimp 5.2's triangulation asserts and aborts on such a face, so
+// limner walks the faces first and reports the face.
+TEST(FuzzFindings, PlyFaceWithoutVerticesIsALocatedInputError) {
+  expect_located_input_error(mesh_reproducer("assimp-ply-empty-face", "shifted.ply"), 4,
+                             {"shifted.ply", "face 0 has no vertices"});
 }
 
 }  // namespace

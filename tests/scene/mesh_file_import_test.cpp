@@ -200,6 +200,23 @@ TEST(MeshFileImport, MissingGarbageAndEmptyFilesAreBadInput) {
   expect_bad_input_naming(write(dir / "degenerate.obj", "v 1 1 1\nv 1 1 1\nv 1 1 1\nf 1 2 3\n"));
 }
 
+// Faces Assimp 5.2 would abort or read past on are refused before it sees
+// them, naming the face; a two-vertex face (a line) is still only warned.
+TEST(MeshFileImport, PlyFacesAreCheckedBeforeAssimpReadsThem) {
+  const auto dir = test_directory();
+  const std::string header =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 2\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n";
+  expect_bad_input_naming(write(dir / "empty-face.ply", header + "3 0 1 2\n0\n"), "face 1 has no vertices");
+  expect_bad_input_naming(write(dir / "far-index.ply", header + "3 0 1 2\n3 0 1 7\n"),
+                          "face 1 names vertex 7 but the file has 3 vertices");
+  expect_bad_input_naming(write(dir / "short.ply", header + "3 0 1 2\n3 0 1\n"), "ends before");
+  expect_bad_input_naming(write(dir / "long-list.ply", header + "3 0 1 2\n200 0 1 2\n"), "longer than the data");
+  const ImportedScene scene = import_mesh_file(write(dir / "with-line.ply", header + "3 0 1 2\n2 0 1\n"), SourceLocation{"test"});
+  ASSERT_EQ(scene.objects.size(), 1u);
+  EXPECT_EQ(scene.objects[0].mesh->triangle_count(), 1u);
+}
+
 float total_area(const TriangleMesh& mesh) {
   float area = 0.0f;
   for (const Vec3i& tri : mesh.triangles)

@@ -1,6 +1,7 @@
 #include "render/renderer.h"
 
 #include "core/json_document.h"
+#include "render/adaptive_sampling.h"
 #include "render/cryptomatte.h"
 #include "render/film_storage.h"
 #include "render/frame_passes.h"
@@ -368,8 +369,11 @@ ImageSettings image_settings(const RenderScene& scene, const RenderOptions& opti
   return image;
 }
 
+// `pass` of `passes` (adaptive sampling renders twice): each pass reports its
+// share of every tile's pixels, so progress reaches the image's pixel count once.
 template <typename TileFunction>
-void for_each_tile(const RenderSettings& settings, const RenderOptions& options, TileFunction&& tile_function) {
+void for_each_tile(const RenderSettings& settings, const RenderOptions& options, TileFunction&& tile_function,
+                   int pass = 0, int passes = 1) {
   const int width = settings.width, height = settings.height;
   const int tile = std::max(1, options.tile_size);
   const int tiles_x = (width + tile - 1) / tile, tiles_y = (height + tile - 1) / tile;
@@ -392,7 +396,10 @@ void for_each_tile(const RenderSettings& settings, const RenderOptions& options,
           const int x1 = std::min(width, x0 + tile), y1 = std::min(height, y0 + tile);
           tile_function(x0, y0, x1, y1, stopped);
           if (cancelled.load(std::memory_order_relaxed)) return;  // the tile was left unfinished
-          if (options.on_progress) options.on_progress(int64_t(x1 - x0) * (y1 - y0));
+          if (options.on_progress) {
+            const int64_t pixels = int64_t(x1 - x0) * (y1 - y0);
+            options.on_progress(pixels * (pass + 1) / passes - pixels * pass / passes);
+          }
         }
     });
   };
@@ -441,80 +448,126 @@ ImageBuffer render_image(const RenderScene& scene, const RenderOptions& options,
   std::vector<int> aov_size_of_object;  // the look's AOV float count, per object (no map lookup per sample)
   for (const RenderObject& object : scene.objects()) aov_size_of_object.push_back(layout.look_aov_sizes.at(object.look));
 
-  for_each_tile(settings, options, [&](int x0, int y0, int x1, int y1, const auto& stopped) {
+  // One pixel from `samples` samples of `pixel_sampler`, written to the film
+  // (and what it saw to `probe`, for adaptive sampling's first pass).
+  struct TileState {
     ShadingPoint point;
     ShadeResult result;
     std::vector<LightSample> lights;
     PixelAccumulator pixel;
-    std::vector<CryptomatteRanking> rankings(layout.cryptomatte.size());
-    uint64_t tile_shadow_rays = 0;
-    for (int y = y0; y < y1; ++y)
-      for (int x = x0; x < x1; ++x) {
-        if (stopped()) return;  // the film is dropped: render_image throws RenderCancelled
-        pixel.sums.assign(channel_count, 0.0f);
-        pixel.hits = 0;
-        pixel.first_object = 0.0f;
-        for (CryptomatteRanking& ranking : rankings) ranking.clear();
-        for (int s = 0; s < settings.spp; ++s) {
-          const Vec2f offset = sampler.offset(x, y, s);
-          const Ray ray = camera.generate_ray(float(x) + 0.5f + offset.x(), float(y) + 0.5f + offset.y());
-          RaySample sample;
-          const bool shaded = shade_along_ray(
-              scene, camera, ray, options, settings.paper, point, result, lights, aov_size_of_object, see_through_shadows,
-              tile_shadow_rays, sample, [&](const ShadingPoint& first, const ShadeResult& shaded_result, const Look& look, const RayHit& hit) {
-                if (pixel.hits == 0) pixel.first_object = float(hit.instance + 1);
-                ++pixel.hits;
-                for (const AovRoute& route : layout.routes) {
-                  float* target = &pixel.sums[route.first_channel];
-                  if (!route.builtin) {
-                    if (route.look != &look) continue;
-                    for (int k = 0; k < route.components; ++k) target[k] += shaded_result.aov[route.source_offset + k];
-                    continue;
-                  }
-                  switch (route.which) {
-                    case BuiltinAov::N: for (int k = 0; k < 3; ++k) target[k] += first.N[k]; break;
-                    case BuiltinAov::P: for (int k = 0; k < 3; ++k) target[k] += first.P[k]; break;
-                    case BuiltinAov::Z: target[0] += first.distance; break;
-                    case BuiltinAov::uv: target[0] += first.uv.x(); target[1] += first.uv.y(); break;
-                    case BuiltinAov::objectid: break;
-                  }
-                }
-                if (layout.motion_channel >= 0) {
-                  // Film y grows downward; Blender's and Nuke's vectors point up.
-                  float* target = &pixel.sums[layout.motion_channel];
-                  const std::optional<Vec2f> now = camera.project(first.P);
-                  const std::optional<Vec2f> before =
-                      previous_image ? film_position_in(*options.previous_frame, previous_image->camera(*options.previous_frame), first)
-                                     : std::nullopt;
-                  const std::optional<Vec2f> after =
-                      next_image ? film_position_in(*options.next_frame, next_image->camera(*options.next_frame), first)
+    std::vector<CryptomatteRanking> rankings;
+    uint64_t shadow_rays = 0, camera_rays = 0;
+  };
+  auto render_pixel = [&](int x, int y, const PixelSampler& pixel_sampler, int samples, TileState& state,
+                          PixelProbe* probe) {
+    PixelAccumulator& pixel = state.pixel;
+    std::vector<CryptomatteRanking>& rankings = state.rankings;
+    pixel.sums.assign(channel_count, 0.0f);
+    pixel.hits = 0;
+    pixel.first_object = 0.0f;
+    for (CryptomatteRanking& ranking : rankings) ranking.clear();
+    int hitting_samples = 0;
+    for (int s = 0; s < samples; ++s) {
+      const Vec2f offset = pixel_sampler.offset(x, y, s);
+      const Ray ray = camera.generate_ray(float(x) + 0.5f + offset.x(), float(y) + 0.5f + offset.y());
+      RaySample sample;
+      bool sample_hit = false;
+      const bool shaded = shade_along_ray(
+          scene, camera, ray, options, settings.paper, state.point, state.result, state.lights, aov_size_of_object,
+          see_through_shadows, state.shadow_rays, sample,
+          [&](const ShadingPoint& first, const ShadeResult& shaded_result, const Look& look, const RayHit& hit) {
+            if (!sample_hit && probe) {
+              if (probe->object < 0 && hitting_samples == 0) {
+                probe->object = int(hit.instance);
+                probe->N = first.N;
+                probe->distance = first.distance;
+              } else if (probe->object != int(hit.instance)) {
+                probe->mixed = true;
+              }
+            }
+            sample_hit = true;
+            if (pixel.hits == 0) pixel.first_object = float(hit.instance + 1);
+            ++pixel.hits;
+            for (const AovRoute& route : layout.routes) {
+              float* target = &pixel.sums[route.first_channel];
+              if (!route.builtin) {
+                if (route.look != &look) continue;
+                for (int k = 0; k < route.components; ++k) target[k] += shaded_result.aov[route.source_offset + k];
+                continue;
+              }
+              switch (route.which) {
+                case BuiltinAov::N: for (int k = 0; k < 3; ++k) target[k] += first.N[k]; break;
+                case BuiltinAov::P: for (int k = 0; k < 3; ++k) target[k] += first.P[k]; break;
+                case BuiltinAov::Z: target[0] += first.distance; break;
+                case BuiltinAov::uv: target[0] += first.uv.x(); target[1] += first.uv.y(); break;
+                case BuiltinAov::objectid: break;
+              }
+            }
+            if (layout.motion_channel >= 0) {
+              // Film y grows downward; Blender's and Nuke's vectors point up.
+              float* target = &pixel.sums[layout.motion_channel];
+              const std::optional<Vec2f> now = camera.project(first.P);
+              const std::optional<Vec2f> before =
+                  previous_image ? film_position_in(*options.previous_frame, previous_image->camera(*options.previous_frame), first)
                                  : std::nullopt;
-                  if (now && before) target[0] += before->x() - now->x(), target[1] += now->y() - before->y();
-                  if (now && after) target[2] += now->x() - after->x(), target[3] += after->y() - now->y();
-                }
-              },
-              [&](int object_index, float weight) {
-                for (size_t k = 0; k < rankings.size(); ++k)
-                  rankings[k].add(layout.cryptomatte[k].object_ids[size_t(object_index)], weight);
-              });
-          if (!shaded) continue;
-          for (int c = 0; c < 3; ++c) pixel.sums[c] += sample.color[c];
-          pixel.sums[3] += sample.coverage;
-        }
-        // Colour and coverage average over all samples (filter weights are 1);
-        // AOVs average over the samples that hit, so edges keep real values.
-        float* out = film.pixel(x, y);
-        for (int c = 0; c < 4; ++c) out[c] = pixel.sums[c] / float(settings.spp);
-        const float hit_weight = pixel.hits > 0 ? 1.0f / float(pixel.hits) : 0.0f;
-        for (int c = 4; c < channel_count; ++c) out[c] = pixel.sums[c] * hit_weight;
-        for (const AovRoute& route : layout.routes)
-          if (route.builtin && route.which == BuiltinAov::objectid) out[route.first_channel] = pixel.first_object;
-        for (size_t k = 0; k < rankings.size(); ++k)
-          rankings[k].write(out + layout.cryptomatte[k].first_channel, settings.spp);
-      }
-    camera_rays += uint64_t(x1 - x0) * uint64_t(y1 - y0) * uint64_t(settings.spp);
-    shadow_rays += tile_shadow_rays;
-  });
+              const std::optional<Vec2f> after =
+                  next_image ? film_position_in(*options.next_frame, next_image->camera(*options.next_frame), first)
+                             : std::nullopt;
+              if (now && before) target[0] += before->x() - now->x(), target[1] += now->y() - before->y();
+              if (now && after) target[2] += now->x() - after->x(), target[3] += after->y() - now->y();
+            }
+          },
+          [&](int object_index, float weight) {
+            for (size_t k = 0; k < rankings.size(); ++k)
+              rankings[k].add(layout.cryptomatte[k].object_ids[size_t(object_index)], weight);
+          });
+      if (sample_hit) ++hitting_samples;
+      if (!shaded) continue;
+      for (int c = 0; c < 3; ++c) pixel.sums[c] += sample.color[c];
+      pixel.sums[3] += sample.coverage;
+    }
+    if (probe && hitting_samples > 0 && hitting_samples < samples) probe->mixed = true;
+    state.camera_rays += uint64_t(samples);
+    // Colour and coverage average over all samples (filter weights are 1);
+    // AOVs average over the samples that hit, so edges keep real values.
+    float* out = film.pixel(x, y);
+    for (int c = 0; c < 4; ++c) out[c] = pixel.sums[c] / float(samples);
+    const float hit_weight = pixel.hits > 0 ? 1.0f / float(pixel.hits) : 0.0f;
+    for (int c = 4; c < channel_count; ++c) out[c] = pixel.sums[c] * hit_weight;
+    for (const AovRoute& route : layout.routes)
+      if (route.builtin && route.which == BuiltinAov::objectid) out[route.first_channel] = pixel.first_object;
+    for (size_t k = 0; k < rankings.size(); ++k)
+      rankings[k].write(out + layout.cryptomatte[k].first_channel, samples);
+  };
+  // Every pixel `wanted` says (all when it is empty), each from `samples` samples.
+  auto render_pass = [&](const PixelSampler& pixel_sampler, int samples, std::vector<PixelProbe>* probes,
+                         const std::vector<uint8_t>& wanted, int pass, int passes) {
+    for_each_tile(
+        settings, options,
+        [&](int x0, int y0, int x1, int y1, const auto& stopped) {
+          TileState state;
+          state.rankings.resize(layout.cryptomatte.size());
+          for (int y = y0; y < y1; ++y)
+            for (int x = x0; x < x1; ++x) {
+              if (stopped()) return;  // the film is dropped: render_image throws RenderCancelled
+              const size_t index = size_t(y) * settings.width + x;
+              if (!wanted.empty() && !wanted[index]) continue;
+              render_pixel(x, y, pixel_sampler, samples, state, probes ? &(*probes)[index] : nullptr);
+            }
+          camera_rays += state.camera_rays;
+          shadow_rays += state.shadow_rays;
+        },
+        pass, passes);
+  };
+  const int first_spp = first_pass_spp(settings);
+  if (first_spp == settings.spp) {
+    render_pass(sampler, settings.spp, nullptr, {}, 0, 1);
+  } else {
+    const PixelSampler first_sampler(first_spp, settings.seed, options.frame, settings.filter, settings.filter_radius);
+    std::vector<PixelProbe> probes(size_t(settings.width) * settings.height);
+    render_pass(first_sampler, first_spp, &probes, {}, 0, 2);
+    render_pass(sampler, settings.spp, nullptr, pixels_to_refine(film, probes, settings.adaptive_threshold), 1, 2);
+  }
 
   ImageBuffer finished = finish_frame(std::move(film), plan, asked_channels);
   for (const CryptomatteRoute& route : layout.cryptomatte) {

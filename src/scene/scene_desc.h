@@ -53,6 +53,12 @@ struct RenderSettings {
   bool effects = true;
   PixelFilter filter = PixelFilter::Tent;
   float filter_radius = 1.0f;              // half-width in pixels (box default 0.5, tent 1.0)
+  // Adaptive antialiasing (render/adaptive_sampling.h): spp / 16 samples in
+  // every pixel first, then spp where the first pass differs from a
+  // neighbour by more than the threshold (linear colour or alpha) or sees
+  // an edge of an object, a crease or a depth jump.
+  bool adaptive = true;
+  float adaptive_threshold = 0.02f;
 };
 
 enum class CameraType { Perspective, Orthographic };

@@ -154,6 +154,8 @@ void read_render_settings(const Parameters& root, RenderSettings& render) {
   const std::string filter = p.get_choice("filter", "tent", {"tent", "box"});
   render.filter = filter == "box" ? PixelFilter::Box : PixelFilter::Tent;
   render.filter_radius = p.get_float("filter_radius", render.filter == PixelFilter::Box ? 0.5f : 1.0f, 0.05f, 4.0f);
+  render.adaptive = p.get_bool("adaptive", render.adaptive);
+  render.adaptive_threshold = p.get_float("adaptive_threshold", render.adaptive_threshold, 0.0f, 1.0f);
   p.finish();
 }
 

@@ -53,6 +53,8 @@ std::vector<Row> scene_rows() {
       D("render.width", "Image width in pixels.").slider(16, 2048, 1),
       D("render.height", "Image height in pixels.").slider(16, 2048, 1),
       D("render.spp", "Samples per pixel: stratified, jittered, seeded by seed, pixel, sample and frame.").slider(1, 256, 1),
+      D("render.adaptive", "Adaptive antialiasing: spp/16 samples everywhere first, all spp only where the image needs them (edges, creases, contrast)."),
+      D("render.adaptive_threshold", "Adaptive antialiasing: the linear colour or alpha difference between neighbouring pixels above which a pixel gets every sample; 0 refines every pixel that differs at all.").slider(0, 0.2, 0.005),
       D("render.seed", "Changes every sample position; the same seed gives the same bytes.").slider(0, 100, 1),
       D("render.paper", "The canvas every look paints on: a colour, or {color, grain, relief} (docs/watercolor.md § Paper)."),
       D("render.paper.color", "The paper's colour: the watercolor's paper, the painter's ground."),

@@ -70,19 +70,23 @@ TEST(Render, ShadowRaysDarkenOccludedPoints) {
   EXPECT_NEAR(image.at(int(in_light->x()), int(in_light->y()), 0), std::sqrt(0.5f), 0.02f);
 }
 
+// At 3 spp every pixel takes every sample; at 16 adaptive sampling's first
+// pass decides which pixels get more (render/adaptive_sampling.h).
 TEST(Render, IdenticalForAnyThreadCount) {
-  const SceneDesc scene = scene_from_json(demo_scene_json(), {"render.width=80", "render.height=60", "render.spp=3"});
-  const RenderScene render_scene(scene);
-  RenderOptions options;
-  options.aovs = {"N", "Z", "objectid"};
-  options.threads = 1;
-  const ImageBuffer one = render_image(render_scene, options);
-  for (int threads : {2, 8}) {
-    options.threads = threads;
-    options.tile_size = threads == 8 ? 7 : 32;  // tile order and size must not matter either
-    const ImageBuffer other = render_image(render_scene, options);
-    ASSERT_EQ(one.data().size(), other.data().size());
-    EXPECT_TRUE(one.data() == other.data()) << threads << " threads differ";
+  for (const char* spp : {"render.spp=3", "render.spp=16"}) {
+    const SceneDesc scene = scene_from_json(demo_scene_json(), {"render.width=80", "render.height=60", spp});
+    const RenderScene render_scene(scene);
+    RenderOptions options;
+    options.aovs = {"N", "Z", "objectid"};
+    options.threads = 1;
+    const ImageBuffer one = render_image(render_scene, options);
+    for (int threads : {2, 8}) {
+      options.threads = threads;
+      options.tile_size = threads == 8 ? 7 : 32;  // tile order and size must not matter either
+      const ImageBuffer other = render_image(render_scene, options);
+      ASSERT_EQ(one.data().size(), other.data().size());
+      EXPECT_TRUE(one.data() == other.data()) << threads << " threads differ at " << spp;
+    }
   }
 }
 

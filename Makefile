@@ -4,7 +4,7 @@ JOBS ?= $(shell nproc)
 SETUP_STAMP := $(BUILD)/.deps-installed
 
 .PHONY: all setup configure build demo test bench gallery gallery-anim clean \
-        configure-sanitize build-sanitize test-sanitize fuzz
+        configure-sanitize build-sanitize test-sanitize fuzz fuzz-ci
 
 all: build
 
@@ -53,6 +53,12 @@ test-sanitize: build-sanitize
 # printing its executions per second and total executions.
 fuzz: build-sanitize
 	$(SANITIZER_ENV) bash fuzz/run-fuzzers.sh $(SANITIZE_BUILD) $(FUZZ_SECONDS)
+
+# CI's fuzz step: each fuzzer for the executions fuzz/ci-budget.txt gives it,
+# seed 1, from the seed corpus alone: the same inputs on every machine, so a
+# failure replays anywhere (at most 180 s per target).
+fuzz-ci: build-sanitize
+	$(SANITIZER_ENV) FUZZ_BUDGET=$(CURDIR)/fuzz/ci-budget.txt bash fuzz/run-fuzzers.sh $(SANITIZE_BUILD) 180
 
 bench: build
 	@for b in $(BUILD)/limner_bench_*; do echo "== $$b"; $$b || exit 1; done

@@ -12,12 +12,20 @@
 #
 #   fuzz/run-fuzzers.sh BUILD SECONDS [TARGET...]      (TARGET: e.g. gltf_importer)
 # Longer runs: docs/reliability.md.
+#
+# With FUZZ_BUDGET=FILE (lines "target<TAB>executions", as fuzz/ci-budget.txt)
+# each target instead runs that many executions with libFuzzer's -seed=1 from
+# the seed corpus alone (a fresh folder, BUILD/fuzz/budget-corpus), so the run
+# explores the same inputs on every machine and a failure replays anywhere;
+# SECONDS is then only a cap per target. CI runs this (`make fuzz-ci`).
 set -uo pipefail
 build=${1:?usage: fuzz/run-fuzzers.sh BUILD SECONDS [TARGET...]}
 seconds=${2:?usage: fuzz/run-fuzzers.sh BUILD SECONDS [TARGET...]}
 shift 2
 here="$(cd "$(dirname "$0")" && pwd)"
+budget=${FUZZ_BUDGET:-}
 corpus="$build/fuzz/corpus"
+[ -n "$budget" ] && { corpus="$build/fuzz/budget-corpus"; rm -rf "$corpus"; }
 logs="$build/fuzz/logs"
 known="$here/known-findings.txt"
 mkdir -p "$corpus" "$logs"
@@ -51,18 +59,30 @@ for target in "${targets[@]}"; do
   mkdir -p "$artifacts"
   dict=()
   [ -f "$corpus/$target.dict" ] && dict=(-dict="$corpus/$target.dict")
-  echo "== fuzzing $target for $seconds s"
+  planned=""
+  if [ -n "$budget" ]; then
+    planned=$(awk -F'\t' -v t="$target" '$1 == t { print $2 }' "$budget")
+    [ -n "$planned" ] || { echo "fuzzing failed: $budget gives no executions for $target"; exit 1; }
+    echo "== fuzzing $target for $planned executions (seed 1, at most $seconds s)"
+  else
+    echo "== fuzzing $target for $seconds s"
+  fi
   executions=0 known_count=0 new_count=0 round=0 began=$SECONDS
   declare -A listed=()
   while :; do
     remaining=$((seconds - (SECONDS - began)))
     [ $remaining -gt 0 ] && [ $round -lt 20 ] || break
+    budget_options=()
+    if [ -n "$planned" ]; then
+      [ $executions -lt "$planned" ] || break
+      budget_options=(-seed=$((round + 1)) -runs=$((planned - executions)))
+    fi
     round=$((round + 1))
     log="$logs/$target.$round.log"
     # -timeout: an input slower than 25 s is a finding (a hang); -rss_limit_mb:
     # one that needs more than 2.5 GB is one (an allocation the checks let through).
     "$binary" "$corpus/$target" "${dict[@]}" -max_total_time="$remaining" -timeout=25 -rss_limit_mb=2560 \
-      -max_len=65536 -print_final_stats=1 -artifact_prefix="$artifacts/" >"$log" 2>&1
+      -max_len=65536 -print_final_stats=1 -artifact_prefix="$artifacts/" "${budget_options[@]}" >"$log" 2>&1
     status=$?
     runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
     [ -z "$runs" ] && runs=$(grep -E '^#[0-9]+' "$log" | tail -1 | sed -E 's/^#([0-9]+).*/\1/')
@@ -92,13 +112,15 @@ for target in "${targets[@]}"; do
   elapsed=$((SECONDS - began))
   per_second=$((executions / (elapsed > 0 ? elapsed : 1)))
   line=$(printf '%-20s %8s exec/s %10s executions in %4s s' "$target" "$per_second" "$executions" "$elapsed")
+  [ -n "$planned" ] && [ $executions -lt "$planned" ] && [ $new_count -eq 0 ] &&
+    line="$line  (stopped at the $seconds s cap, before its $planned)"
   [ $known_count -gt 0 ] && line="$line  ($known_count known findings)"
   [ $new_count -gt 0 ] && { line="$line  NEW FINDING"; new_findings=$((new_findings + new_count)); }
   echo "$line"
   summary+=("$line")
 done
 
-echo "== fuzzing summary ($seconds s per target)"
+if [ -n "$budget" ]; then echo "== fuzzing summary (the executions of $budget, seed 1)"; else echo "== fuzzing summary ($seconds s per target)"; fi
 printf '%s\n' "${summary[@]}"
 if [ $new_findings -ne 0 ]; then
   echo "fuzzing failed: $new_findings new findings (reproducers in $build/fuzz/artifacts/)"

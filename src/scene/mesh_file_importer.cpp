@@ -250,7 +250,7 @@ ImportedScene import_mesh_file(const std::filesystem::path& file, const SourceLo
   if (lowercase_extension(file) == ".ply" && !ply)
     throw_input_error(where, "cannot read mesh file '" + label + "': not a PLY file, or its header is malformed");
   if (ply && ply->element("tristrips") && !ply->element("face")) return import_ply_strips(file, *ply, where);
-  if (ply && ply->element("face")) check_ply_faces(file, *ply, where);
+  if (ply) check_ply_faces(file, *ply, where);
 
   // No aiProcess_ConvertToLeftHanded (limner is right-handed, like the files)
   // and no aiProcess_FlipUVs: texture coordinates stay as the file stores them.

@@ -17,6 +17,24 @@ const PlyElement* PlyHeader::element(const std::string& name) const {
   return nullptr;
 }
 
+namespace {
+
+enum class PlyType { Int8, UInt8, Int16, UInt16, Int32, UInt32, Float32, Float64, Unknown };
+
+PlyType ply_type(const std::string& type) {
+  if (type == "char" || type == "int8") return PlyType::Int8;
+  if (type == "uchar" || type == "uint8") return PlyType::UInt8;
+  if (type == "short" || type == "int16") return PlyType::Int16;
+  if (type == "ushort" || type == "uint16") return PlyType::UInt16;
+  if (type == "int" || type == "int32") return PlyType::Int32;
+  if (type == "uint" || type == "uint32") return PlyType::UInt32;
+  if (type == "float" || type == "float32") return PlyType::Float32;
+  if (type == "double" || type == "float64") return PlyType::Float64;
+  return PlyType::Unknown;
+}
+
+}  // namespace
+
 std::optional<PlyHeader> read_ply_header(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   std::string line;
@@ -29,6 +47,9 @@ std::optional<PlyHeader> read_ply_header(const std::filesystem::path& file) {
     std::istringstream words(line);
     std::string keyword;
     words >> keyword;
+    // Only what Turk's format defines: a line read otherwise here than by
+    // Assimp would let a file reach Assimp unchecked.
+    if (keyword.empty() || keyword == "comment" || keyword == "obj_info") continue;
     if (keyword == "format") {
       words >> header.format;
     } else if (keyword == "element") {
@@ -46,11 +67,15 @@ std::optional<PlyHeader> read_ply_header(const std::filesystem::path& file) {
       } else {
         property.type = type;
       }
-      if (!(words >> property.name)) return std::nullopt;
+      if (!(words >> property.name) || ply_type(property.type) == PlyType::Unknown ||
+          (property.list && ply_type(property.count_type) == PlyType::Unknown))
+        return std::nullopt;
       header.elements.back().properties.push_back(std::move(property));
     } else if (keyword == "end_header") {
       header.data_offset = offset;
       return header;
+    } else {
+      return std::nullopt;
     }
     if (header.elements.size() > 1000000 || offset > (1u << 20)) return std::nullopt;
   }
@@ -58,20 +83,6 @@ std::optional<PlyHeader> read_ply_header(const std::filesystem::path& file) {
 }
 
 namespace {
-
-enum class PlyType { Int8, UInt8, Int16, UInt16, Int32, UInt32, Float32, Float64, Unknown };
-
-PlyType ply_type(const std::string& type) {
-  if (type == "char" || type == "int8") return PlyType::Int8;
-  if (type == "uchar" || type == "uint8") return PlyType::UInt8;
-  if (type == "short" || type == "int16") return PlyType::Int16;
-  if (type == "ushort" || type == "uint16") return PlyType::UInt16;
-  if (type == "int" || type == "int32") return PlyType::Int32;
-  if (type == "uint" || type == "uint32") return PlyType::UInt32;
-  if (type == "float" || type == "float32") return PlyType::Float32;
-  if (type == "double" || type == "float64") return PlyType::Float64;
-  return PlyType::Unknown;
-}
 
 size_t type_size(PlyType type) {
   switch (type) {
@@ -184,6 +195,12 @@ void walk_ply(PlyValues& values, const PlyHeader& header, OnScalar on_scalar, On
   }
 }
 
+bool is_face_element(const PlyElement& element) {
+  std::string name = element.name;
+  for (char& c : name) c = char(std::tolower((unsigned char)c));
+  return name == "face";
+}
+
 bool is_vertex_index_list(const PlyProperty& property) {
   return property.list && (property.name == "vertex_indices" || property.name == "vertex_index");
 }
@@ -248,7 +265,7 @@ void check_ply_faces(const std::filesystem::path& file, const PlyHeader& header,
   const PlyElement* vertices = header.element("vertex");
   const double vertex_count = vertices ? double(vertices->count) : 0.0;
   auto on_list = [&](const PlyElement& element, size_t i, const PlyProperty& property, const std::vector<double>& list) {
-    if (element.name != "face" || !is_vertex_index_list(property)) return;
+    if (!is_face_element(element) || !is_vertex_index_list(property)) return;
     const std::string face = "face " + std::to_string(i);
     if (list.empty()) values.fail(face + " has no vertices");
     for (const double index : list)

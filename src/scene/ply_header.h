@@ -36,7 +36,9 @@ struct PlyHeader {
   const PlyElement* element(const std::string& name) const;
 };
 
-// The header of `file`; empty when it is not a PLY file or its header is malformed.
+// The header of `file`; empty when it is not a PLY file or its header is
+// malformed: a line that is not format, element, property, comment,
+// obj_info or end_header, or a property of an unknown type.
 std::optional<PlyHeader> read_ply_header(const std::filesystem::path& file);
 
 // The `vertex` positions (x, y, z), normals (nx, ny, nz) and texture
@@ -47,7 +49,7 @@ std::optional<PlyHeader> read_ply_header(const std::filesystem::path& file);
 TriangleMesh read_ply_triangle_strips(const std::filesystem::path& file, const PlyHeader& header,
                                       const SourceLocation& where);
 
-// Walks the data of a PLY file that has a `face` element and throws BadInput
+// Walks the data of a PLY file and throws BadInput
 // at `where` for what Assimp 5.2 would abort or read past on: data shorter than
 // the header says, a face with no vertices, a vertex index out of range.
 void check_ply_faces(const std::filesystem::path& file, const PlyHeader& header, const SourceLocation& where);

@@ -64,5 +64,14 @@ TEST(FuzzFindings, PlyFaceWithoutVerticesIsALocatedInputError) {
                              {"shifted.ply", "face 0 has no vertices"});
 }
 
+// A PLY header with a NUL byte before `element face 2`: limner's reader took
+// the line for an unknown keyword and saw no faces, Assimp read a face
+// element and aborted on it. A header line limner cannot read the same way
+// is now an error of its own.
+TEST(FuzzFindings, PlyHeaderLineWithANulIsALocatedInputError) {
+  expect_located_input_error(mesh_reproducer("assimp-ply-header-nul", "nul-header.ply"), 5,
+                             {"nul-header.ply", "header is malformed"});
+}
+
 }  // namespace
 }  // namespace limner

@@ -212,6 +212,10 @@ TEST(MeshFileImport, PlyFacesAreCheckedBeforeAssimpReadsThem) {
                           "face 1 names vertex 7 but the file has 3 vertices");
   expect_bad_input_naming(write(dir / "short.ply", header + "3 0 1 2\n3 0 1\n"), "ends before");
   expect_bad_input_naming(write(dir / "long-list.ply", header + "3 0 1 2\n200 0 1 2\n"), "longer than the data");
+  expect_bad_input_naming(write(dir / "unknown-keyword.ply", "ply\nformat ascii 1.0\nelemnt vertex 3\nend_header\n"),
+                          "header is malformed");
+  expect_bad_input_naming(write(dir / "unknown-type.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty flaot x\nend_header\n"),
+                          "header is malformed");
   const ImportedScene scene = import_mesh_file(write(dir / "with-line.ply", header + "3 0 1 2\n2 0 1\n"), SourceLocation{"test"});
   ASSERT_EQ(scene.objects.size(), 1u);
   EXPECT_EQ(scene.objects[0].mesh->triangle_count(), 1u);

@@ -3,7 +3,9 @@
 // For the demo (watercolor), the painterly still life and the textured
 // helmet (examples/assets/helmet.gltf, its materials and textures), at
 // 480×270: a 256-spp uniform reference, uniform 16 spp, and adaptive
-// sampling at 16, 32 and 64 spp (default threshold). Printed per render:
+// sampling at 16, 25 and 64 spp (default threshold). Arguments pick scenes
+// by name (demo, still-life, helmet); none runs all three (about 10 CPU
+// minutes: the references are 33 M samples each). Printed per render:
 // camera rays, milliseconds, RMSE against the reference (linear RGBA) and
 // SSIM of its luminance (8×8 windows, Wang et al. 2004's constants).
 // Target: an adaptive render at least as good as uniform 16 spp on both
@@ -13,6 +15,7 @@
 #include "render/renderer.h"
 #include "scene/scene_loader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -46,8 +49,9 @@ void bench_scene(const std::string& label, const std::filesystem::path& file) {
     results.push_back({name, run.camera_rays, bench::seconds_since(start) * 1e3, rgba_rmse(image, reference), luminance_ssim(image, reference)});
   };
   measure("uniform 16 spp", {"render.spp=16", "render.adaptive=false"});
-  for (const int spp : {16, 32, 64}) measure("adaptive " + std::to_string(spp) + " spp", {"render.spp=" + std::to_string(spp)});
+  for (const int spp : {16, 25, 64}) measure("adaptive " + std::to_string(spp) + " spp", {"render.spp=" + std::to_string(spp)});
   std::printf("%s, 480x270, against a 256-spp uniform reference\n", label.c_str());
+  std::fflush(stdout);
   std::printf("  %-18s %12s %10s %10s %8s %12s\n", "render", "camera rays", "ms", "RMSE", "SSIM", "rays vs u16");
   const Result& uniform = results.front();
   const Result* best = nullptr;
@@ -66,10 +70,14 @@ void bench_scene(const std::string& label, const std::filesystem::path& file) {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
   const std::string source = LIMNER_SOURCE_DIR;
-  bench_scene("demo (watercolor)", {});
-  bench_scene("examples/painterly/still-life.json", source + "/examples/painterly/still-life.json");
-  bench_scene("examples/assets/helmet-styles.json (textured glTF)", source + "/examples/assets/helmet-styles.json");
+  const std::vector<std::string> picked(argv + 1, argv + argc);
+  auto wanted = [&](const char* name) { return picked.empty() || std::find(picked.begin(), picked.end(), name) != picked.end(); };
+  if (wanted("demo")) bench_scene("demo (watercolor)", {});
+  if (wanted("still-life")) bench_scene("examples/painterly/still-life.json", source + "/examples/painterly/still-life.json");
+  if (wanted("helmet"))
+    bench_scene("examples/assets/helmet-styles.json (textured glTF)", source + "/examples/assets/helmet-styles.json");
+  std::fflush(stdout);
   return 0;
 }

@@ -4,8 +4,12 @@ namespace limner {
 
 PixelSampler::PixelSampler(int spp, uint64_t seed, uint32_t frame, PixelFilter filter, float filter_radius)
     : spp_(spp), seed_(seed), frame_(frame), filter_(filter), radius_(filter_radius) {
-  columns_ = int(std::ceil(std::sqrt(double(spp))));
-  rows_ = (spp + columns_ - 1) / columns_;
+  // columns × rows = spp exactly, as square as spp allows (a square spp keeps
+  // its √spp × √spp grid): a grid with more strata than samples would leave
+  // its last row part empty and pull every pixel's samples up and left.
+  columns_ = int(std::ceil(std::sqrt(double(spp)) - 1e-9));
+  while (spp % columns_ != 0) ++columns_;
+  rows_ = spp / columns_;
 }
 
 // Maps a uniform u ∈ [0,1) to an offset distributed as the filter.

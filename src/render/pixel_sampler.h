@@ -1,8 +1,9 @@
 // Deterministic sample positions: sample i of pixel (x, y) in frame f depends
 // only on (seed, x, y, f, i), never on threads or tile order (DESIGN.md §5).
-// Samples are stratified on a grid of ⌈√spp⌉ columns with a hashed jitter in
-// each stratum, then warped by the pixel filter (filter importance sampling,
-// so every sample has weight 1 and pixels need no neighbours).
+// Samples are stratified on a grid of columns × rows = spp (columns the
+// smallest divisor of spp from √spp up) with a hashed jitter in each stratum,
+// then warped by the pixel filter (filter importance sampling, so every
+// sample has weight 1 and pixels need no neighbours).
 #pragma once
 
 #include "core/math.h"

@@ -3,9 +3,10 @@
 //
 // 1. The demo at 1920×1080, 1 spp, prepared: effects off (render.effects =
 //    false), the defaults (paper, granulation, edge darkening, turbulence),
-//    and every effect on (also dry brush, bleeding, wobble). Medians of 5
-//    after a warm-up (which also makes the paper, kept for later frames).
-//    Target: every effect on ≤ 1.3× off.
+//    and every effect on (also dry brush, bleeding, wobble). Medians of 7,
+//    the three interleaved, after a warm-up (which also makes the paper,
+//    kept for later frames), with the median time of each image-space pass
+//    (RenderStats::pass_seconds). Target: every effect on ≤ 1.3× off.
 // 2. The paper alone, made cold (the first frame pays it once).
 // 3. Flicker on a turntable: the demo teapot turning 2° a frame at 320×240,
 //    the mean absolute change of each pixel from one frame to the next, with
@@ -18,6 +19,7 @@
 
 #include <tbb/info.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -26,7 +28,6 @@
 namespace {
 
 using namespace limner;
-using bench::median_seconds;
 using bench::seconds;
 
 const std::vector<std::string> kEverything = {
@@ -37,21 +38,57 @@ std::vector<std::string> with(std::vector<std::string> base, const std::vector<s
   return base;
 }
 
+// One configuration's timings over the runs: the whole render, and each image-space pass.
+struct Timings {
+  std::vector<double> total;
+  std::vector<std::pair<std::string, std::vector<double>>> passes;  // in the order the passes ran
+
+  void add(double seconds, const RenderStats& stats) {
+    total.push_back(seconds);
+    for (const PassTime& time : stats.pass_seconds) {
+      auto found = std::find_if(passes.begin(), passes.end(), [&](const auto& p) { return p.first == time.pass; });
+      if (found == passes.end()) found = passes.insert(passes.end(), {time.pass, {}});
+      found->second.push_back(time.seconds);
+    }
+  }
+};
+
+void print_passes(const Timings& timings) {
+  double sum = 0.0;
+  for (const auto& [pass, seconds] : timings.passes) {
+    std::printf("      %-24s %7.1f ms\n", pass.c_str(), bench::median(seconds) * 1e3);
+    sum += bench::median(seconds);
+  }
+  std::printf("      %-24s %7.1f ms\n", "(sum of the medians)", sum * 1e3);
+}
+
 void bench_full_hd() {
   const std::vector<std::string> size = {"render.width=1920", "render.height=1080", "render.spp=1"};
   const SceneDesc off_scene = load_demo_scene(with(size, {"render.effects=false"}));
   const SceneDesc default_scene = load_demo_scene(size);
   const SceneDesc all_scene = load_demo_scene(with(size, kEverything));
   const RenderScene off(off_scene), defaults(default_scene), all(all_scene);
-  const double off_time = median_seconds(5, [&] { render_image(off, RenderOptions{}); });
-  const double default_time = median_seconds(5, [&] { render_image(defaults, RenderOptions{}); });
-  const double all_time = median_seconds(5, [&] { render_image(all, RenderOptions{}); });
-  std::printf("demo at 1920x1080, 1 spp, prepared (%d threads, median of 5 after a warm-up)\n",
-              tbb::info::default_concurrency());
+  const std::vector<const RenderScene*> scenes = {&off, &defaults, &all};
+  // Interleaved, so that a change in the machine's load falls on all three alike.
+  constexpr int kRuns = 7;
+  std::vector<Timings> timings(scenes.size());
+  for (int run = -1; run < kRuns; ++run)  // run −1: the warm-up
+    for (size_t k = 0; k < scenes.size(); ++k) {
+      RenderStats stats;
+      const double time = seconds([&] { render_image(*scenes[k], RenderOptions{}, &stats); });
+      if (run >= 0) timings[k].add(time, stats);
+    }
+  const double off_time = bench::median(timings[0].total), default_time = bench::median(timings[1].total);
+  const double all_time = bench::median(timings[2].total);
+  std::printf("demo at 1920x1080, 1 spp, prepared (%d threads, median of %d after a warm-up, interleaved)\n",
+              tbb::info::default_concurrency(), kRuns);
   std::printf("  effects off (Lum & Ma):        %8.1f ms\n", off_time * 1e3);
+  print_passes(timings[0]);
   std::printf("  default effects:               %8.1f ms   ratio %.2f\n", default_time * 1e3, default_time / off_time);
+  print_passes(timings[1]);
   std::printf("  every effect on:               %8.1f ms   ratio %.2f   (target <= 1.3)\n", all_time * 1e3,
               all_time / off_time);
+  print_passes(timings[2]);
   PaperDesc fresh = default_scene.render.paper_sheet;
   fresh.grain_seed = 7;  // not made yet
   const double paper = seconds([&] { paper_field(fresh, 1920, 1080, 1.0f); });

@@ -21,33 +21,65 @@ using Amounts = std::array<float, N>;
 // bleed; `amounts(q)` gives the input at pixel q, `write(i, sum, weights)`
 // takes the weighted sum there. A pixel q counts for the centre i when it is
 // wet (has the layer) at a depth within the centre's tolerance: `wet_depth`
-// is NaN where a pixel is dry, so one comparison decides.
+// is NaN where a pixel is dry, so one comparison decides. A row at a time,
+// one offset at a time over the row (each pixel's sum grows in the order of
+// its offsets, as one pixel at a time would), so the pixels of a row are
+// summed side by side; an offset that does not count adds a weight of 0.
 template <int N, typename Input, typename Output>
 void filter_pass(const LayerBuffer& layer, const FrameGeometry& g, const std::vector<float>& wet_depth,
                  float pixel_scale, bool along_rows, const Input& amounts, const Output& write) {
   tbb::parallel_for(0, g.height, [&](int y) {
     throw_if_stop_requested();
-    for (int x = 0; x < g.width; ++x) {
+    const int width = g.width;
+    // The row's centres: radius, depth and tolerance (−1 where the pixel does not bleed, so nothing counts).
+    std::vector<int> radius(width, 0);
+    std::vector<float> centre_depth(width, 0.0f), tolerance(width, -1.0f);
+    int widest = -1, narrowest = std::numeric_limits<int>::max();
+    for (int x = 0; x < width; ++x) {
       const size_t i = g.index(x, y);
       const MediaLayer* paint = layer.paint(i);
       if (!paint || !(layer.strength(i, ControlledEffect::Bleeding, paint->effects.bleeding) > 0.0f)) continue;
-      const int radius = std::max(1, int(std::lround(paint->effects.bleeding_radius / pixel_scale)));
-      const float centre_depth = g.depth[i], tolerance = paint->effects.bleeding_depth * centre_depth;
-      const int position = along_rows ? x : y, size = along_rows ? g.width : g.height;
-      const long step = along_rows ? 1 : long(g.width);
-      const int k0 = std::max(-radius, -position), k1 = std::min(radius, size - 1 - position);
-      Amounts<N> sum{};
-      float weights = 0.0f;
-      for (int k = k0; k <= k1; ++k) {
-        const size_t q = size_t(long(i) + k * step);
-        if (!(std::abs(wet_depth[q] - centre_depth) <= tolerance)) continue;
-        const float w = 1.0f - float(std::abs(k)) / float(radius + 1);
-        const Amounts<N> a = amounts(q);
-        for (int c = 0; c < N; ++c) sum[c] += w * a[c];
-        weights += w;
-      }
-      write(i, sum, weights);
+      radius[x] = std::max(1, int(std::lround(paint->effects.bleeding_radius / pixel_scale)));
+      centre_depth[x] = g.depth[i];
+      tolerance[x] = paint->effects.bleeding_depth * centre_depth[x];
+      widest = std::max(widest, radius[x]);
+      narrowest = std::min(narrowest, radius[x]);
     }
+    if (widest < 0) return;
+    const bool one_radius = narrowest == widest;  // then the weight of an offset is the same for the whole row
+    std::vector<Amounts<N>> sum(width, Amounts<N>{});
+    std::vector<float> weights(width, 0.0f);
+    const size_t row = g.index(0, y);
+    for (int k = -widest; k <= widest; ++k) {
+      // The centres whose pixel at offset k lies in the frame, and where that pixel's row starts.
+      int x0 = 0, x1 = width;
+      size_t first = row;
+      if (along_rows) {
+        x0 = std::max(0, -k);
+        x1 = std::min(width, width - k);
+        first = size_t(long(row) + k);
+      } else {
+        if (y + k < 0 || y + k >= g.height) continue;
+        first = g.index(0, y + k);
+      }
+      const int distance = std::abs(k);
+      const float row_weight = 1.0f - float(distance) / float(widest + 1);
+      auto add = [&](int x, float w) {
+        const Amounts<N> a = amounts(first + size_t(x));
+        for (int c = 0; c < N; ++c) sum[x][c] += w * a[c];
+        weights[x] += w;
+      };
+      if (one_radius) {  // without branches, so that the compiler can vectorise it
+        for (int x = x0; x < x1; ++x)
+          add(x, std::abs(wet_depth[first + size_t(x)] - centre_depth[x]) <= tolerance[x] ? row_weight : 0.0f);
+      } else {
+        for (int x = x0; x < x1; ++x)
+          if (distance <= radius[x] && std::abs(wet_depth[first + size_t(x)] - centre_depth[x]) <= tolerance[x])
+            add(x, 1.0f - float(distance) / float(radius[x] + 1));
+      }
+    }
+    for (int x = 0; x < width; ++x)
+      if (tolerance[x] >= 0.0f) write(g.index(x, y), sum[x], weights[x]);
   });
 }
 
@@ -60,6 +92,7 @@ void bleed(LayerBuffer& layer, const FrameGeometry& g, const std::vector<float>&
     if constexpr (N == 1) {
       return Amounts<N>{t};
     } else {
+      if (!layer.has(q)) return Amounts<N>{};  // dry: it counts for no centre
       const Rgb& K = layer.K_at(q);
       const Rgb& S = layer.S_at(q);
       return Amounts<N>{t, t * K[0], t * K[1], t * K[2], t * S[0], t * S[1], t * S[2]};

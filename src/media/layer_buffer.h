@@ -11,12 +11,19 @@
 
 namespace limner {
 
+// The passes work on the part of the frame where objects are seen (with a
+// pixel of the background around it), since nothing changes elsewhere: x, y
+// and indices below are within that window, whose top-left pixel is (left,
+// top) of a frame of frame_width × frame_height pixels.
 struct FrameGeometry {
   int width = 0, height = 0;
+  int left = 0, top = 0, frame_width = 0, frame_height = 0;
   std::vector<int> object;   // per pixel: object index, −1 where none is seen
   std::vector<float> depth;  // per pixel: distance from the eye (Z), 0 where none is seen
 
   size_t index(int x, int y) const { return size_t(y) * width + x; }
+  // The index of window pixel (x, y) in a whole-frame buffer (the paper, wobble's noise).
+  size_t frame_index(int x, int y) const { return size_t(y + top) * frame_width + size_t(x + left); }
 };
 
 struct LayerBuffer {

@@ -7,6 +7,7 @@
 #include "media/distance_transform.h"
 #include "media/overlap.h"
 #include "media/paper_grain.h"
+#include "media/pass_clock.h"
 #include "media/thickness_effects.h"
 #include "media/wobble.h"
 #include "pigment/kubelka_munk.h"
@@ -15,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace limner {
 
@@ -31,19 +33,45 @@ int channel_or_fail(const ImageBuffer& film, const std::string& name) {
 
 std::string layer_aov(int layer, const char* what) { return "layer" + std::to_string(layer) + "." + what; }
 
+// The window of the frame where objects are seen, one pixel of background
+// around it (where a wash's end or a silhouette is found), and its geometry.
 FrameGeometry read_geometry(const ImageBuffer& film) {
   FrameGeometry g;
-  g.width = film.width();
-  g.height = film.height();
+  g.frame_width = film.width();
+  g.frame_height = film.height();
   const int id = channel_or_fail(film, "objectid"), z = channel_or_fail(film, "Z");
+  // Per row, the first and one past the last column that shows an object.
+  std::vector<int> first(g.frame_height, g.frame_width), end(g.frame_height, 0);
+  tbb::parallel_for(0, g.frame_height, [&](int y) {
+    throw_if_stop_requested();
+    for (int x = 0; x < g.frame_width; ++x)
+      if (film.at(x, y, id) >= 0.5f) {
+        first[y] = std::min(first[y], x);
+        end[y] = x + 1;
+      }
+  });
+  int x0 = g.frame_width, x1 = 0, y0 = g.frame_height, y1 = 0;
+  for (int y = 0; y < g.frame_height; ++y)
+    if (end[y] > 0) {
+      x0 = std::min(x0, first[y]);
+      x1 = std::max(x1, end[y]);
+      y0 = std::min(y0, y);
+      y1 = y + 1;
+    }
+  if (x1 <= x0) return g;  // nothing seen: an empty window
+  g.left = std::max(0, x0 - 1);
+  g.top = std::max(0, y0 - 1);
+  g.width = std::min(g.frame_width, x1 + 1) - g.left;
+  g.height = std::min(g.frame_height, y1 + 1) - g.top;
   g.object.resize(size_t(g.width) * g.height);
   g.depth.resize(g.object.size());
   tbb::parallel_for(0, g.height, [&](int y) {
     throw_if_stop_requested();
     for (int x = 0; x < g.width; ++x) {
       const size_t i = g.index(x, y);
-      g.object[i] = int(std::lround(film.at(x, y, id))) - 1;
-      g.depth[i] = film.at(x, y, z);
+      const float* pixel = film.pixel(x + g.left, y + g.top);
+      g.object[i] = int(std::lround(pixel[id])) - 1;
+      g.depth[i] = pixel[z];
     }
   });
   return g;
@@ -107,7 +135,7 @@ void darken_edges(LayerBuffer& layer, const FrameGeometry& g, float pixel_scale,
   });
 }
 
-// Optional AOV output: a channel index and the values to copy into it.
+// Optional AOV output over the window: a channel index and the values to copy into it (0 outside).
 struct AovOut {
   int channel = -1;
   std::vector<float> values;
@@ -116,10 +144,14 @@ struct AovOut {
     if (channel >= 0) values.assign(count, 0.0f);
   }
   std::vector<float>* target() { return channel >= 0 ? &values : nullptr; }
-  void write(ImageBuffer& film) const {
+  void write(ImageBuffer& film, const FrameGeometry& g) const {
     if (channel < 0) return;
     for (int y = 0; y < film.height(); ++y)
-      for (int x = 0; x < film.width(); ++x) film.at(x, y, channel) = values[size_t(y) * film.width() + x];
+      for (int x = 0; x < film.width(); ++x) {
+        const int wx = x - g.left, wy = y - g.top;
+        const bool inside = wx >= 0 && wy >= 0 && wx < g.width && wy < g.height;
+        film.at(x, y, channel) = inside ? values[g.index(wx, wy)] : 0.0f;
+      }
   }
 };
 
@@ -185,8 +217,10 @@ Rgb mix_layers(const std::vector<LayerBuffer>& layers, const std::vector<Overlap
 }
 
 void run_passes(ImageBuffer& film, const MediaFrame& frame, const PaperField& paper, int layer_count) {
+  std::optional<PassClock> clock(std::in_place, frame.pass_seconds, "window");
   const FrameGeometry g = read_geometry(film);
   const size_t count = size_t(g.width) * g.height;
+  clock.emplace(frame.pass_seconds, "inputs");
   std::vector<LayerBuffer> layers(layer_count);
   std::vector<int> thickness_channels(layer_count);  // the thickness as the tile loop mixed it, kept in the film
   for (int n = 0; n < layer_count; ++n) {
@@ -200,7 +234,7 @@ void run_passes(ImageBuffer& film, const MediaFrame& frame, const PaperField& pa
       throw_if_stop_requested();
       for (int x = 0; x < g.width; ++x) {
         const size_t i = g.index(x, y);
-        layer.thickness[i] = layer.has(i) ? film.at(x, y, channel) : 0.0f;
+        layer.thickness[i] = layer.has(i) ? film.at(x + g.left, y + g.top, channel) : 0.0f;
       }
     });
     // The art direction's factors, where some paint of the layer has a control (1 where its paint has none).
@@ -215,12 +249,13 @@ void run_passes(ImageBuffer& film, const MediaFrame& frame, const PaperField& pa
         for (int x = 0; x < g.width; ++x) {
           const size_t i = g.index(x, y);
           const MediaLayer* paint = layer.paint(i);
-          factor[i] = paint && paint->effects.control.controls(effect) ? film.at(x, y, control) : 1.0f;
+          factor[i] = paint && paint->effects.control.controls(effect) ? film.at(x + g.left, y + g.top, control) : 1.0f;
         }
       });
     }
   }
 
+  clock.reset();
   const float scale = frame.pixel_scale;
   std::vector<bool> painted(frame.object_layers.size());
   for (size_t object = 0; object < painted.size(); ++object) painted[object] = !frame.object_layers[object].empty();
@@ -237,40 +272,54 @@ void run_passes(ImageBuffer& film, const MediaFrame& frame, const PaperField& pa
       bleeding = bleeding || e.bleeding > 0.0f;
       if (e.edge_darkening > 0.0f) widest = std::max(widest, e.edge_width / scale);
     }
-    if (wobble) wobble_layer(layer, g, scale);
+    if (wobble) {
+      const PassClock wobble_clock(frame.pass_seconds, "wobble");
+      wobble_layer(layer, g, scale);
+    }
     AovOut bled(film, layer_aov(n, "bleeding"), count);
     if (bleeding) {
       if (bled.target()) bled.values = layer.thickness;
+      const PassClock bleeding_clock(frame.pass_seconds, "bleeding");
       bleed_layer(layer, g, scale);
       if (bled.target())
         for (size_t i = 0; i < count; ++i) bled.values[i] = layer.thickness[i] - bled.values[i];
     }
     AovOut edge(film, layer_aov(n, "edge"), count);
+    clock.emplace(frame.pass_seconds, "edge darkening");
     darken_edges(layer, g, scale, widest, edge.target());
+    clock.emplace(frame.pass_seconds, "granulation, dry brush");
     AovOut granulation(film, layer_aov(n, "granulation"), count);
     AovOut dry(film, layer_aov(n, "dry_brush"), count);
     AovOut pigment(film, layer_aov(n, "pigment"), count);
-    tbb::parallel_for(size_t(0), count, [&](size_t i) {
-      const MediaLayer* media = layer.paint(i);
-      if (!media) return;
-      const float h = paper.height_field[i];
-      const float factor = granulation_factor(
-          h, layer.strength(i, ControlledEffect::Granulation, media->effects.granulation) * media->granulation);
-      layer.thickness[i] *= factor;
-      if (granulation.target()) granulation.values[i] = factor;
-      if (dry_brush_bare(layer.thickness[i], h, layer.strength(i, ControlledEffect::DryBrush, media->effects.dry_brush),
-                         media->effects.dry_brush_threshold)) {
-        layer.thickness[i] = 0.0f;
-        if (dry.target()) dry.values[i] = 1.0f;
+    tbb::parallel_for(0, g.height, [&](int y) {
+      throw_if_stop_requested();
+      for (int x = 0; x < g.width; ++x) {
+        const size_t i = g.index(x, y);
+        const MediaLayer* media = layer.paint(i);
+        if (!media) continue;
+        const float h = paper.height_field[g.frame_index(x, y)];
+        const float factor = granulation_factor(
+            h, layer.strength(i, ControlledEffect::Granulation, media->effects.granulation) * media->granulation);
+        layer.thickness[i] *= factor;
+        if (granulation.target()) granulation.values[i] = factor;
+        if (dry_brush_bare(layer.thickness[i], h, layer.strength(i, ControlledEffect::DryBrush, media->effects.dry_brush),
+                           media->effects.dry_brush_threshold)) {
+          layer.thickness[i] = 0.0f;
+          if (dry.target()) dry.values[i] = 1.0f;
+        }
+        if (pigment.target()) pigment.values[i] = layer.thickness[i];
       }
-      if (pigment.target()) pigment.values[i] = layer.thickness[i];
     });
+    clock.emplace(frame.pass_seconds, "overlap");
     glazes[n] = overlap_glaze(layer, g, scale, painted);
     AovOut overlap(film, layer_aov(n, "overlap"), count);
     if (overlap.target() && !glazes[n].empty()) overlap.values = glazes[n].thickness;
-    for (const AovOut* out : {&bled, &edge, &granulation, &dry, &pigment, &overlap}) out->write(film);
+    clock.emplace(frame.pass_seconds, "AOVs");
+    for (const AovOut* out : {&bled, &edge, &granulation, &dry, &pigment, &overlap}) out->write(film, g);
+    clock.reset();
   }
 
+  clock.emplace(frame.pass_seconds, "mixing");
   // Mix again where a media layer is: add coverage × (new − as traced).
   std::vector<std::vector<KmTable>> tables(frame.object_layers.size());
   for (size_t object = 0; object < tables.size(); ++object)
@@ -283,9 +332,9 @@ void run_passes(ImageBuffer& film, const MediaFrame& frame, const PaperField& pa
       if (g.object[i] < 0 || size_t(g.object[i]) >= frame.object_layers.size() ||
           frame.object_layers[g.object[i]].empty())
         continue;
-      const Rgb sheet = (flat * paper.shade[i]).cwiseMin(1.0f);
+      const Rgb sheet = (flat * paper.shade[g.frame_index(x, y)]).cwiseMin(1.0f);
       const std::vector<KmTable>& paints = tables[g.object[i]];
-      float* out = film.pixel(x, y);
+      float* out = film.pixel(x + g.left, y + g.top);
       const Rgb after = mix_layers(layers, glazes, paints, i, sheet, frame.solo_layer, nullptr, thickness_channels);
       const Rgb before = mix_layers(layers, glazes, paints, i, flat, frame.solo_layer, out, thickness_channels);
       const float coverage = out[3];
@@ -326,8 +375,10 @@ void finish_media_frame(ImageBuffer& film, const MediaFrame& frame) {
   if (settings.effects) {
     const int layer_count = media_layer_count(frame);
     const bool paper_aovs = film.channel_index("paper.height") >= 0 || film.channel_index("paper.shade") >= 0;
-    if (layer_count > 0 || alpha > 0.0f || paper_aovs)
+    if (layer_count > 0 || alpha > 0.0f || paper_aovs) {
+      const PassClock clock(frame.pass_seconds, "paper");
       paper = paper_field(settings.paper_sheet, film.width(), film.height(), frame.pixel_scale);
+    }
     if (layer_count > 0) run_passes(film, frame, *paper, layer_count);
     if (paper_aovs)
       for (const auto& [name, values] : {std::pair{"paper.height", &paper->height_field}, std::pair{"paper.shade", &paper->shade}}) {
@@ -339,6 +390,7 @@ void finish_media_frame(ImageBuffer& film, const MediaFrame& frame) {
   }
   // The background behind everything: the paper (with its relief), part of the picture.
   if (alpha <= 0.0f) return;
+  const PassClock clock(frame.pass_seconds, "background");
   tbb::parallel_for(0, film.height(), [&](int y) {
     throw_if_stop_requested();
     for (int x = 0; x < film.width(); ++x) {

@@ -16,6 +16,7 @@
 
 #include "io/image_buffer.h"
 #include "look/layer_effects.h"
+#include "media/pass_clock.h"
 #include "scene/scene_desc.h"
 
 #include <string>
@@ -30,6 +31,7 @@ struct MediaFrame {
   // By object index (the film's objectid − 1): the media layers of its look, empty for none.
   std::vector<std::vector<MediaLayer>> object_layers;
   int solo_layer = -1;  // RenderOptions::solo_layer: only this layer is mixed
+  std::vector<PassTime>* pass_seconds = nullptr;  // when set, each pass's time is added there (media/pass_clock.h)
 };
 
 // The most media layers any object has (0: the passes have nothing to do).

@@ -64,7 +64,7 @@ void wobble_layer(LayerBuffer& layer, const FrameGeometry& g, float pixel_scale)
         noise_of_object[o] = noise_of_object[p];
     }
     if (!noise_of_object[o])
-      noise_of_object[o] = wobble_noise(g.width, g.height, pixel_scale, paint->effects.wobble_scale, paint->seed);
+      noise_of_object[o] = wobble_noise(g.frame_width, g.frame_height, pixel_scale, paint->effects.wobble_scale, paint->seed);
   }
   const std::vector<float> source = layer.thickness;
   tbb::parallel_for(0, g.height, [&](int y) {
@@ -76,14 +76,16 @@ void wobble_layer(LayerBuffer& layer, const FrameGeometry& g, float pixel_scale)
       const LayerEffects& e = paint->effects;
       const WobbleNoise& noise = *noise_of_object[g.object[i]];
       const float amplitude = layer.strength(i, ControlledEffect::Wobble, e.wobble);
-      const float dx = noise.nx[i] * amplitude / pixel_scale / 0.7f;
-      const float dy = noise.ny[i] * amplitude / pixel_scale / 0.7f;
-      const float sx = float(x) + dx, sy = float(y) + dy;
+      const size_t f = g.frame_index(x, y);
+      const float dx = noise.nx[f] * amplitude / pixel_scale / 0.7f;
+      const float dy = noise.ny[f] * amplitude / pixel_scale / 0.7f;
+      // In frame pixels, so the weights do not depend on where the passes' window lies.
+      const float sx = float(x + g.left) + dx, sy = float(y + g.top) + dy;
       const float fx = std::floor(sx), fy = std::floor(sy);
       const float wx = sx - fx, wy = sy - fy;
       float value = 0.0f;
       for (int k = 0; k < 4; ++k) {
-        const int qx = int(fx) + (k & 1), qy = int(fy) + (k >> 1);
+        const int qx = int(fx) - g.left + (k & 1), qy = int(fy) - g.top + (k >> 1);
         if (qx < 0 || qy < 0 || qx >= g.width || qy >= g.height) continue;
         const size_t q = g.index(qx, qy);
         if (g.object[q] != g.object[i] || !layer.has(q)) continue;  // off the object: bare paper

@@ -61,6 +61,7 @@ FramePlan plan_frame(const RenderScene& scene, const RenderOptions& options, con
 ImageBuffer finish_frame(ImageBuffer film, const FramePlan& plan, const std::vector<std::string>& channel_names) {
   finish_media_frame(film, plan.media);
   if (film.channel_names() == channel_names) return film;
+  const PassClock clock(plan.media.pass_seconds, "channels");
   ImageBuffer image(film.width(), film.height(), channel_names);
   std::vector<int> source;
   for (const std::string& name : channel_names) source.push_back(film.channel_index(name));

@@ -431,7 +431,11 @@ ImageBuffer render_image(const RenderScene& scene, const RenderOptions& options,
   const RenderSettings& settings = image.settings;
   const Camera& camera = image.camera(scene);
   // The film carries what the image-space passes after the tile loop need (frame_passes.h).
-  const FramePlan plan = plan_frame(scene, options, settings);
+  FramePlan plan = plan_frame(scene, options, settings);
+  if (stats) {
+    stats->pass_seconds.clear();
+    plan.media.pass_seconds = &stats->pass_seconds;
+  }
   FilmLayout layout = make_film_layout(scene, plan.film_aovs);
   std::vector<std::string> asked_channels =
       plan.extra_inputs ? make_film_layout(scene, options.aovs).channel_names : layout.channel_names;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "io/image_buffer.h"
+#include "media/pass_clock.h"
 #include "render/render_scene.h"
 
 #include <cstdint>
@@ -51,6 +52,7 @@ struct RenderStats {
   double seconds = 0.0;
   uint64_t camera_rays = 0;
   uint64_t shadow_rays = 0;
+  std::vector<PassTime> pass_seconds;  // the image-space passes after the tile loop, by pass (media/pass_clock.h)
 };
 
 // The AOVs the renderer itself provides.

@@ -29,7 +29,9 @@ fs::path test_dir() {
 
 // Squares [−1, 0] and [0, 1] × [−1, 1] in z = 0 facing +Z, each with its own
 // vertices: the left ones coloured (r_left, 1, 1, 1), the right ones (1, 1, 1, 1);
-// UVs across both, u = (x + 1)/2.
+// UVs across both, u = ¼ + (x + 1)/4: the middle half of a texture, so that
+// the squares' outer edges lie away from where a repeating texture's
+// bilinear filter blends its last column with its first.
 fs::path write_squares(const fs::path& file, float r_left) {
   testing::GltfBuilder gltf;
   std::vector<float> positions, normals, uvs, colors;
@@ -38,7 +40,7 @@ fs::path write_squares(const fs::path& file, float r_left) {
     for (const auto& [x, y] : {std::pair{x0, -1.0f}, std::pair{x1, -1.0f}, std::pair{x1, 1.0f}, std::pair{x0, 1.0f}}) {
       positions.insert(positions.end(), {x, y, 0.0f});
       normals.insert(normals.end(), {0.0f, 0.0f, 1.0f});
-      uvs.insert(uvs.end(), {(x + 1.0f) / 2.0f, (1.0f - y) / 2.0f});
+      uvs.insert(uvs.end(), {0.25f + (x + 1.0f) / 4.0f, (1.0f - y) / 2.0f});
       colors.insert(colors.end(), {square == 0 ? r_left : 1.0f, 1.0f, 1.0f, 1.0f});
     }
   }
@@ -106,12 +108,13 @@ TEST(MediaControl, AVertexColourOfZeroTurnsItsEffectOffThereAndLeavesTheRest) {
   fs::remove_all(dir);
 }
 
-// DISABLED, a known defect: a few pixels of the texture's white half (e.g. 55,1) differ from the
-// uncontrolled render by ~0.01, so the texture path does not yet give the strengths exactly as set.
-TEST(MediaControl, DISABLED_ATextureNamedInTheStyleDrivesAnEffectTheSameWay) {
+// The texture is filtered (bilinear, repeating): with u over the whole texture
+// the squares' outer columns blended its two halves across the wrap, so the
+// squares take the middle half of it (write_squares).
+TEST(MediaControl, ATextureNamedInTheStyleDrivesAnEffectTheSameWay) {
   const fs::path dir = test_dir();
   const fs::path mesh = write_squares(dir / "squares.gltf", 1.0f);  // vertex colours 1: not used here
-  // 64×8 texels: red 0 over u < ½ (the left square), 255 over the right one; sampled at texel centres' interiors.
+  // 64×8 texels: red 0 over u < ½ (the left square, u from ¼), 255 over the right one (to ¾).
   std::vector<unsigned char> pixels(64 * 8 * 3, 255);
   for (int y = 0; y < 8; ++y)
     for (int x = 0; x < 32; ++x) pixels[(y * 64 + x) * 3] = 0;

@@ -15,6 +15,9 @@ namespace limner {
 // pixel of the background around it), since nothing changes elsewhere: x, y
 // and indices below are within that window, whose top-left pixel is (left,
 // top) of a frame of frame_width × frame_height pixels.
+// A depth step, relative to the distance, that is a silhouette (edge darkening's and the overlaps' order).
+inline constexpr float kSilhouetteDepthStep = 0.05f;
+
 struct FrameGeometry {
   int width = 0, height = 0;
   int left = 0, top = 0, frame_width = 0, frame_height = 0;
@@ -24,6 +27,8 @@ struct FrameGeometry {
   size_t index(int x, int y) const { return size_t(y) * width + x; }
   // The index of window pixel (x, y) in a whole-frame buffer (the paper, wobble's noise).
   size_t frame_index(int x, int y) const { return size_t(y + top) * frame_width + size_t(x + left); }
+  // Whether pixel a shows a surface nearer than pixel b's by more than a silhouette's step.
+  bool nearer(size_t a, size_t b) const { return depth[b] - depth[a] > kSilhouetteDepthStep * depth[b]; }
 };
 
 struct LayerBuffer {

@@ -22,9 +22,6 @@ namespace limner {
 
 namespace {
 
-// A depth step, relative to the distance, that is a silhouette for edge darkening.
-constexpr float kSilhouetteDepthStep = 0.05f;
-
 int channel_or_fail(const ImageBuffer& film, const std::string& name) {
   const int index = film.channel_index(name);
   if (index < 0) throw_render_error("media passes: the film has no channel '" + name + "'");
@@ -112,7 +109,7 @@ void darken_edges(LayerBuffer& layer, const FrameGeometry& g, float pixel_scale,
         const size_t q = g.index(qx, qy);
         if (g.object[q] < 0) return false;
         return (g.object[q] != g.object[i] && g.depth[q] < g.depth[i]) ||
-               g.depth[i] - g.depth[q] > kSilhouetteDepthStep * g.depth[i];
+               g.nearer(q, i);
       };
       if (behind(x - 1, y) || behind(x + 1, y) || behind(x, y - 1) || behind(x, y + 1)) seeds[i] = 1;
     }
@@ -192,7 +189,8 @@ Rgb over(const KmLayer& layer, const Rgb& below) {
 // (of object `object`, whose paints `tables` holds). `traced`: the film's
 // pixel, to mix the thickness and paint the tile loop mixed (layer n's at
 // channel traced_channels[n]); null for the layers after the effects.
-// `glazes`: the layers' overlaps, each over its own layer (after the effects only).
+// `glazes`: the layers' overlaps, each under its own layer, or over it where
+// the neighbour is nearer (after the effects only).
 Rgb mix_layers(const std::vector<LayerBuffer>& layers, const std::vector<OverlapGlaze>& glazes,
                const std::vector<KmTable>& tables, size_t i, const Rgb& paper, int solo_layer, const float* traced,
                const std::vector<int>& traced_channels) {
@@ -200,18 +198,22 @@ Rgb mix_layers(const std::vector<LayerBuffer>& layers, const std::vector<Overlap
   for (size_t n = 0; n < layers.size(); ++n) {
     if (solo_layer >= 0 && int(n) != solo_layer) continue;
     const LayerBuffer& layer = layers[n];
-    if (!traced && !glazes[n].empty() && glazes[n].thickness[i] > 0.0f) {
-      // The neighbour's wash under this one's: it was painted first and ran over the boundary.
-      const size_t from = size_t(glazes[n].from[i]);
-      reflectance = over(km_layer(layer.K_at(from), layer.S_at(from), glazes[n].thickness[i]), reflectance);
-    }
+    const OverlapGlaze* glaze = !traced && !glazes[n].empty() && glazes[n].thickness[i] > 0.0f ? &glazes[n] : nullptr;
+    auto lay_glaze = [&] {
+      const size_t from = size_t(glaze->from[i]);
+      reflectance = over(km_layer(layer.K_at(from), layer.S_at(from), glaze->thickness[i]), reflectance);
+    };
+    // The neighbour's wash under this one's: it was painted first and ran over the boundary.
+    if (glaze && !glaze->over[i]) lay_glaze();
     const MediaLayer* paint = layer.paint(i);
-    if (!paint) continue;
-    const float t = traced ? traced[traced_channels[n]] : layer.thickness[i];
-    if (t <= 0.0f) continue;
-    const bool own_paint =
-        traced || layer.K.empty() || ((layer.K[i] == paint->K).all() && (layer.S[i] == paint->S).all());
-    reflectance = over(own_paint ? tables[n](t) : km_layer(layer.K[i], layer.S[i], t), reflectance);
+    const float t = !paint ? 0.0f : traced ? traced[traced_channels[n]] : layer.thickness[i];
+    if (t > 0.0f) {
+      const bool own_paint =
+          traced || layer.K.empty() || ((layer.K[i] == paint->K).all() && (layer.S[i] == paint->S).all());
+      reflectance = over(own_paint ? tables[n](t) : km_layer(layer.K[i], layer.S[i], t), reflectance);
+    }
+    // A nearer neighbour's wash, painted after this farther one, runs over it.
+    if (glaze && glaze->over[i]) lay_glaze();
   }
   return reflectance;
 }

@@ -44,6 +44,7 @@ OverlapGlaze overlap_glaze(const LayerBuffer& layer, const FrameGeometry& g, flo
   const SeedRows near_boundary(boundary, g.width, g.height, widest);
   glaze.thickness.assign(count, 0.0f);
   glaze.from.assign(count, -1);
+  glaze.over.assign(count, 0);
   const int reach = int(std::ceil(widest));
   tbb::parallel_for(0, g.height, [&](int y) {
     throw_if_stop_requested();
@@ -71,6 +72,7 @@ OverlapGlaze overlap_glaze(const LayerBuffer& layer, const FrameGeometry& g, flo
       if (best < 0) continue;
       glaze.from[i] = best;
       const size_t from = size_t(best);
+      glaze.over[i] = g.nearer(from, i);
       glaze.thickness[i] = layer.strength(from, ControlledEffect::Overlap, layer.paint(from)->effects.overlap) *
                            layer.thickness[from];
     }

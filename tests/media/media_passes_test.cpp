@@ -6,6 +6,7 @@
 #include "media/media_passes.h"
 
 #include "media/thickness_effects.h"
+#include "pigment/kubelka_munk.h"
 #include "pigment/paint.h"
 
 #include <gtest/gtest.h>
@@ -177,6 +178,48 @@ TEST(MediaPasses, AnOverlapGlazesOnlyWithinItsWidthOfTheSharedBoundary) {
         ASSERT_LT(after, before - 0.01f) << x << "," << y << ": the glaze darkens";
       else
         ASSERT_EQ(after, before) << x << "," << y << ": untouched beyond the overlap";
+    }
+}
+
+TEST(MediaPasses, AnOverlapRunsInTheOrderOfDepthAtASilhouette) {
+  // Paint A on x < 32, paint B on x >= 32, each 0.5 thick; A at depth 5 and B at
+  // 8 (a silhouette: A in front), or both at 5. Where each wash runs over the
+  // other (3 px either side), the stack over the paper must be the far paint
+  // below the near one on both sides (R = R1 + T1²·R2/(1 − R1·R2), layer 1 on
+  // top), never the far paint over the nearer object; at one depth each side
+  // has its neighbour's wash under its own.
+  const Paint a = kPaint, b{"other", Rgb(0.1f, 0.3f, 0.9f), Rgb(0.2f, 0.2f, 0.2f), 0.0f};
+  auto render = [&](float far_depth) {
+    TestFilm t({});
+    t.paint(0, 0, 32, 0, kHeight, 5.0f, [](int, int) { return 0.5f; });
+    t.paint(1, 32, kWidth, 0, kHeight, far_depth, [](int, int) { return 0.5f; });
+    LayerEffects effects = no_layer_effects();
+    effects.overlap = 1.0f;
+    effects.overlap_width = 3.0f;
+    t.layers(0, a, effects);
+    t.layers(1, b, effects);
+    finish_media_frame(t.film, t.frame);
+    return t;
+  };
+  const Rgb paper = RenderSettings{}.paper;
+  auto over = [](const KmLayer& top, const Rgb& below) {
+    return Rgb(top.R + top.T * top.T * below / (Rgb::Ones() - top.R * below));
+  };
+  const KmLayer la = km_layer(a.K, a.S, 0.5f), lb = km_layer(b.K, b.S, 0.5f);
+  const Rgb a_over_b = over(la, over(lb, paper)), b_over_a = over(lb, over(la, paper));
+  const Rgb a_alone = over(la, paper), b_alone = over(lb, paper);
+  ASSERT_GT((a_over_b - b_over_a).abs().maxCoeff(), 1e-3f) << "the two orders must differ for the test to tell them apart";
+  const TestFilm silhouette = render(8.0f), level = render(5.0f);
+  for (int y = 0; y < kHeight; y += 7)
+    for (int x = 29; x < 35; ++x) {
+      // The test film's traced colour is 0, so a pixel holds what the passes changed: stack − own layer alone.
+      const Rgb own = x < 32 ? a_alone : b_alone;
+      const Rgb at_silhouette = a_over_b - own;
+      const Rgb at_one_depth = (x < 32 ? a_over_b : b_over_a) - own;
+      for (int c = 0; c < 3; ++c) {
+        ASSERT_NEAR(silhouette.film.at(x, y, c), at_silhouette[c], 1e-5f) << x << "," << y << " channel " << c;
+        ASSERT_NEAR(level.film.at(x, y, c), at_one_depth[c], 1e-5f) << x << "," << y << " channel " << c;
+      }
     }
 }
 

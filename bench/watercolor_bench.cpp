@@ -9,6 +9,10 @@
 //    4096 triangles, subdivided 4 times: 1,048,576 triangles). Each against
 //    the Embree BVH build of its traced mesh in the same run (issue 16's
 //    target: the whole preparation <= 10x the BVH build).
+//    The adaptive LIC's share (issue 11: within 1.5× of the preparation
+//    without it) is printed for each.
+// 2b. The same for a torus of 1,048,576 triangles made in the bench and
+//    traced as it is (subdivision 0), as a scan would be.
 // 3. The demo at 1920×1080, 1 spp, once prepared: watercolor against phong
 //    (the same scene with --look phong), medians of 5 runs after a warm-up.
 //    Target: watercolor ≤ 3× phong.
@@ -33,6 +37,7 @@
 #include <chrono>
 #include <cstdio>
 #include <functional>
+#include <memory>
 #include <vector>
 
 namespace {
@@ -49,8 +54,9 @@ std::vector<LicTextureKey> texture_keys(const WatercolorLook& look, const Triang
   return keys;
 }
 
-// Times each step of preparing `control` at `level` with the demo's layers.
-void print_preparation_steps(const TriangleMesh& control, int level, const WatercolorLook& look) {
+// Times each step of preparing `control` at `level` with the demo's layers;
+// `whole`: the cold RenderScene's time, for issue 11's ratio of the adaptive LIC.
+void print_preparation_steps(const TriangleMesh& control, int level, const WatercolorLook& look, double whole) {
   SubdividedSurface subdivided;
   const double subdivision = seconds([&] { subdivided = subdivide_with_curvature(control, level); });
   MeshAdjacency adjacency;
@@ -74,10 +80,16 @@ void print_preparation_steps(const TriangleMesh& control, int level, const Water
   std::printf("    streamlines:                   %8.1f ms\n", streamlines * 1e3);
   std::printf("    Fast LIC, %zu layer textures:   %8.1f ms\n", keys.size(), textures * 1e3);
   std::printf("    coarse-triangle edges:         %8.1f ms   (Fast LIC's exact fallback)\n", coarse * 1e3);
+  // Issue 11: the adaptive LIC (the exact fallback on coarse triangles) adds
+  // only that per-triangle pass to the preparation (no switch turns it off),
+  // so today's preparation against the same without it, in this run:
+  const double lic_steps = streamlines + textures;
+  std::printf("  adaptive LIC: the look's LIC steps with the pass / without it %.3f, the whole RenderScene %.3f"
+              " (target <= 1.5)\n",
+              (lic_steps + coarse) / lic_steps, whole / (whole - coarse));
 }
 
-void bench_preparation(const char* label, const std::vector<std::string>& overrides, int runs) {
-  const SceneDesc scene = load_demo_scene(overrides);
+void bench_preparation(const char* label, const SceneDesc& scene, int runs) {
   const size_t control_triangles = scene.objects[0].mesh->triangle_count();
   const int level = scene.objects[0].subdivision;
   size_t triangles = 0;
@@ -104,7 +116,16 @@ void bench_preparation(const char* label, const std::vector<std::string>& overri
   std::printf("  the same with the caches warm (a re-render):         %8.1f ms\n", warm * 1e3);
   std::printf("  steps:\n");
   print_preparation_steps(*scene.objects[0].mesh, level,
-                          dynamic_cast<const WatercolorLook&>(*render_scene.objects()[0].look));
+                          dynamic_cast<const WatercolorLook&>(*render_scene.objects()[0].look), whole);
+}
+
+// A mesh of 1,048,576 triangles made here, traced as it is (subdivision 0), like a scan.
+SceneDesc million_triangle_scan() {
+  SceneDesc scene = load_demo_scene({"objects.0.subdivision=0"});
+  auto mesh = std::make_shared<TriangleMesh>(make_torus(1.0f, 0.35f, 1024, 512));
+  scene.objects[0].mesh = mesh;
+  scene.objects[0].mesh_source = "bench:torus-1M";
+  return scene;
 }
 
 void bench_watercolor_against_phong() {
@@ -137,9 +158,10 @@ void bench_preview() {
 }  // namespace
 
 int main() {
-  bench_preparation("teapot (the demo)", {}, 5);
+  bench_preparation("teapot (the demo)", load_demo_scene({}), 5);
   bench_preparation("torus, about a million triangles",
-                    {"objects.0.mesh=builtin:torus", "objects.0.subdivision=4"}, 1);
+                    load_demo_scene({"objects.0.mesh=builtin:torus", "objects.0.subdivision=4"}), 1);
+  bench_preparation("a torus of 1,048,576 triangles made in the bench, not subdivided", million_triangle_scan(), 3);
   bench_watercolor_against_phong();
   bench_preview();
   return 0;

@@ -3,9 +3,9 @@
 //
 // 1. The demo at 1920×1080, 1 spp, prepared: effects off (render.effects =
 //    false), the defaults (paper, granulation, edge darkening, turbulence),
-//    and every effect on (also dry brush, bleeding, wobble). Medians of 7,
-//    the three interleaved, after a warm-up (which also makes the paper,
-//    kept for later frames), with the median time of each image-space pass
+//    and every effect on (also dry brush, bleeding, wobble). Medians of 7
+//    after a warm-up (which also makes the paper, kept for later frames, and
+//    the film's memory), with the median time of each image-space pass
 //    (RenderStats::pass_seconds). Target: every effect on ≤ 1.3× off.
 // 2. The paper alone, made cold (the first frame pays it once).
 // 3. Flicker on a turntable: the demo teapot turning 2° a frame at 320×240,
@@ -69,18 +69,20 @@ void bench_full_hd() {
   const SceneDesc all_scene = load_demo_scene(with(size, kEverything));
   const RenderScene off(off_scene), defaults(default_scene), all(all_scene);
   const std::vector<const RenderScene*> scenes = {&off, &defaults, &all};
-  // Interleaved, so that a change in the machine's load falls on all three alike.
+  // One scene after the other, each with its warm-up: interleaved, each frame
+  // would pay for a film of another size (a frame keeps its film's memory for
+  // the next, render/film_storage.h), which a sequence of frames does not.
   constexpr int kRuns = 7;
   std::vector<Timings> timings(scenes.size());
-  for (int run = -1; run < kRuns; ++run)  // run −1: the warm-up
-    for (size_t k = 0; k < scenes.size(); ++k) {
+  for (size_t k = 0; k < scenes.size(); ++k)
+    for (int run = -1; run < kRuns; ++run) {  // run −1: the warm-up
       RenderStats stats;
       const double time = seconds([&] { render_image(*scenes[k], RenderOptions{}, &stats); });
       if (run >= 0) timings[k].add(time, stats);
     }
   const double off_time = bench::median(timings[0].total), default_time = bench::median(timings[1].total);
   const double all_time = bench::median(timings[2].total);
-  std::printf("demo at 1920x1080, 1 spp, prepared (%d threads, median of %d after a warm-up, interleaved)\n",
+  std::printf("demo at 1920x1080, 1 spp, prepared (%d threads, median of %d after a warm-up each)\n",
               tbb::info::default_concurrency(), kRuns);
   std::printf("  effects off (Lum & Ma):        %8.1f ms\n", off_time * 1e3);
   print_passes(timings[0]);

@@ -17,6 +17,35 @@ namespace {
 template <int N>
 using Amounts = std::array<float, N>;
 
+// The pixels that bleed, found once for both passes: per pixel its radius
+// and depth tolerance (−1 where it does not bleed, so that nothing counts
+// for it), per row the widest and narrowest radius there (−1: none bleeds).
+struct Centres {
+  std::vector<int> radius;
+  std::vector<float> tolerance;
+  std::vector<int> widest, narrowest;
+
+  Centres(const LayerBuffer& layer, const FrameGeometry& g, float pixel_scale)
+      : radius(layer.thickness.size(), 0), tolerance(layer.thickness.size(), -1.0f), widest(g.height, -1),
+        narrowest(g.height, std::numeric_limits<int>::max()) {
+    // Each object's radius in this image's pixels.
+    std::vector<int> object_radius;
+    for (const MediaLayer* paint : layer.paint_of_object)
+      object_radius.push_back(paint ? std::max(1, int(std::lround(paint->effects.bleeding_radius / pixel_scale))) : 0);
+    tbb::parallel_for(0, g.height, [&](int y) {
+      for (int x = 0; x < g.width; ++x) {
+        const size_t i = g.index(x, y);
+        const MediaLayer* paint = layer.paint(i);
+        if (!paint || !(layer.strength(i, ControlledEffect::Bleeding, paint->effects.bleeding) > 0.0f)) continue;
+        radius[i] = object_radius[size_t(g.object[i])];
+        tolerance[i] = paint->effects.bleeding_depth * g.depth[i];
+        widest[y] = std::max(widest[y], radius[i]);
+        narrowest[y] = std::min(narrowest[y], radius[i]);
+      }
+    });
+  }
+};
+
 // A pass of the separable tent filter over one direction, at the pixels that
 // bleed; `amounts(q)` gives the input at pixel q, `write(i, sum, weights)`
 // takes the weighted sum there. A pixel q counts for the centre i when it is
@@ -26,30 +55,19 @@ using Amounts = std::array<float, N>;
 // its offsets, as one pixel at a time would), so the pixels of a row are
 // summed side by side; an offset that does not count adds a weight of 0.
 template <int N, typename Input, typename Output>
-void filter_pass(const LayerBuffer& layer, const FrameGeometry& g, const std::vector<float>& wet_depth,
-                 float pixel_scale, bool along_rows, const Input& amounts, const Output& write) {
+void filter_pass(const Centres& centres, const FrameGeometry& g, const std::vector<float>& wet_depth, bool along_rows,
+                 const Input& amounts, const Output& write) {
   tbb::parallel_for(0, g.height, [&](int y) {
     throw_if_stop_requested();
-    const int width = g.width;
-    // The row's centres: radius, depth and tolerance (−1 where the pixel does not bleed, so nothing counts).
-    std::vector<int> radius(width, 0);
-    std::vector<float> centre_depth(width, 0.0f), tolerance(width, -1.0f);
-    int widest = -1, narrowest = std::numeric_limits<int>::max();
-    for (int x = 0; x < width; ++x) {
-      const size_t i = g.index(x, y);
-      const MediaLayer* paint = layer.paint(i);
-      if (!paint || !(layer.strength(i, ControlledEffect::Bleeding, paint->effects.bleeding) > 0.0f)) continue;
-      radius[x] = std::max(1, int(std::lround(paint->effects.bleeding_radius / pixel_scale)));
-      centre_depth[x] = g.depth[i];
-      tolerance[x] = paint->effects.bleeding_depth * centre_depth[x];
-      widest = std::max(widest, radius[x]);
-      narrowest = std::min(narrowest, radius[x]);
-    }
+    const int width = g.width, widest = centres.widest[y];
     if (widest < 0) return;
-    const bool one_radius = narrowest == widest;  // then the weight of an offset is the same for the whole row
+    const bool one_radius = centres.narrowest[y] == widest;  // then the weight of an offset is the same for the whole row
+    const size_t row = g.index(0, y);
+    const int* radius = &centres.radius[row];
+    const float* centre_depth = &g.depth[row];
+    const float* tolerance = &centres.tolerance[row];
     std::vector<Amounts<N>> sum(width, Amounts<N>{});
     std::vector<float> weights(width, 0.0f);
-    const size_t row = g.index(0, y);
     for (int k = -widest; k <= widest; ++k) {
       // The centres whose pixel at offset k lies in the frame, and where that pixel's row starts.
       int x0 = 0, x1 = width;
@@ -101,7 +119,8 @@ void bleed(LayerBuffer& layer, const FrameGeometry& g, const std::vector<float>&
   // The row pass, where a pixel bleeds; elsewhere its own amounts (as the column pass reads them).
   std::vector<Amounts<N>> rows(count);
   tbb::parallel_for(size_t(0), count, [&](size_t i) { rows[i] = layer.has(i) ? original(i) : Amounts<N>{}; });
-  filter_pass<N>(layer, g, wet_depth, pixel_scale, true, original,
+  const Centres centres(layer, g, pixel_scale);
+  filter_pass<N>(centres, g, wet_depth, true, original,
                  [&](size_t i, const Amounts<N>& sum, float weights) {
                    for (int c = 0; c < N; ++c) rows[i][c] = sum[c] / weights;
                  });
@@ -116,7 +135,7 @@ void bleed(LayerBuffer& layer, const FrameGeometry& g, const std::vector<float>&
       S[i] = layer.S_at(i);
     });
   }
-  filter_pass<N>(layer, g, wet_depth, pixel_scale, false, [&](size_t q) { return rows[q]; },
+  filter_pass<N>(centres, g, wet_depth, false, [&](size_t q) { return rows[q]; },
                  [&](size_t i, const Amounts<N>& sum, float weights) {
                    const float b = layer.strength(i, ControlledEffect::Bleeding, layer.paint(i)->effects.bleeding);
                    const Amounts<N> own = original(i);

@@ -87,10 +87,33 @@ const MediaLayer* media_layer_at(const MediaFrame& frame, int object, int layer)
   return size_t(layer) < layers.size() ? &layers[layer] : nullptr;
 }
 
+// Per pixel, 1 where a nearer object (or the same object nearer) is beside
+// it: a silhouette, where a wash on this side ends; the nearer side finds
+// this pixel one away. The same for every layer, so found once per frame.
+std::vector<uint8_t> silhouettes(const FrameGeometry& g) {
+  std::vector<uint8_t> silhouette(g.object.size(), 0);
+  tbb::parallel_for(0, g.height, [&](int y) {
+    throw_if_stop_requested();
+    for (int x = 0; x < g.width; ++x) {
+      const size_t i = g.index(x, y);
+      if (g.object[i] < 0) continue;
+      auto behind = [&](int qx, int qy) {
+        if (qx < 0 || qy < 0 || qx >= g.width || qy >= g.height) return false;
+        const size_t q = g.index(qx, qy);
+        if (g.object[q] < 0) return false;
+        return (g.object[q] != g.object[i] && g.depth[q] < g.depth[i]) || g.nearer(q, i);
+      };
+      silhouette[i] = behind(x - 1, y) || behind(x + 1, y) || behind(x, y - 1) || behind(x, y + 1);
+    }
+  });
+  return silhouette;
+}
+
 // Edge darkening: how far each pixel lies inside its wash, and the thickness raised near the end.
 // `widest`: the largest edge width of the layer's paints, in this image's pixels (0: none darkens).
-void darken_edges(LayerBuffer& layer, const FrameGeometry& g, float pixel_scale, float widest,
-                  std::vector<float>* weights_out) {
+// `silhouette`: silhouettes(g).
+void darken_edges(LayerBuffer& layer, const FrameGeometry& g, const std::vector<uint8_t>& silhouette, float pixel_scale,
+                  float widest, std::vector<float>* weights_out) {
   if (widest <= 0.0f) return;
   std::vector<uint8_t> seeds(layer.thickness.size());
   tbb::parallel_for(0, g.height, [&](int y) {
@@ -98,20 +121,8 @@ void darken_edges(LayerBuffer& layer, const FrameGeometry& g, float pixel_scale,
     for (int x = 0; x < g.width; ++x) {
       const size_t i = g.index(x, y);
       const MediaLayer* paint = layer.paint(i);
-      if (!paint || !(layer.thickness[i] > paint->effects.edge_threshold)) {
-        seeds[i] = 1;  // outside the wash
-        continue;
-      }
-      // A silhouette against a nearer object (or the same object nearer): this
-      // side's wash ends here; the nearer side finds this pixel one away.
-      auto behind = [&](int qx, int qy) {
-        if (qx < 0 || qy < 0 || qx >= g.width || qy >= g.height) return false;
-        const size_t q = g.index(qx, qy);
-        if (g.object[q] < 0) return false;
-        return (g.object[q] != g.object[i] && g.depth[q] < g.depth[i]) ||
-               g.nearer(q, i);
-      };
-      if (behind(x - 1, y) || behind(x + 1, y) || behind(x, y - 1) || behind(x, y + 1)) seeds[i] = 1;
+      // Outside the wash, or where it ends at a silhouette.
+      seeds[i] = !paint || !(layer.thickness[i] > paint->effects.edge_threshold) || silhouette[i];
     }
   });
   // The distance is needed only inside washes that darken: the column half of the transform runs there alone.
@@ -262,6 +273,7 @@ void run_passes(ImageBuffer& film, const MediaFrame& frame, const PaperField& pa
   std::vector<bool> painted(frame.object_layers.size());
   for (size_t object = 0; object < painted.size(); ++object) painted[object] = !frame.object_layers[object].empty();
   std::vector<OverlapGlaze> glazes(layer_count);
+  std::vector<uint8_t> silhouette;  // found when a layer darkens its edges
   for (int n = 0; n < layer_count; ++n) {
     LayerBuffer& layer = layers[n];
     // Which passes this layer needs, from the paints of the objects that have it.
@@ -288,7 +300,8 @@ void run_passes(ImageBuffer& film, const MediaFrame& frame, const PaperField& pa
     }
     AovOut edge(film, layer_aov(n, "edge"), count);
     clock.emplace(frame.pass_seconds, "edge darkening");
-    darken_edges(layer, g, scale, widest, edge.target());
+    if (widest > 0.0f && silhouette.empty()) silhouette = silhouettes(g);
+    darken_edges(layer, g, silhouette, scale, widest, edge.target());
     clock.emplace(frame.pass_seconds, "granulation, dry brush");
     AovOut granulation(film, layer_aov(n, "granulation"), count);
     AovOut dry(film, layer_aov(n, "dry_brush"), count);

@@ -383,33 +383,39 @@ std::vector<std::string> media_aov_names(int layer_count) {
   return names;
 }
 
-void finish_media_frame(ImageBuffer& film, const MediaFrame& frame) {
+void run_media_passes(ImageBuffer& film, const MediaFrame& frame) {
+  const RenderSettings& settings = *frame.settings;
+  if (!settings.effects) return;
+  const int layer_count = media_layer_count(frame);
+  const bool paper_aovs = film.channel_index("paper.height") >= 0 || film.channel_index("paper.shade") >= 0;
+  if (layer_count == 0 && !paper_aovs) return;
+  std::shared_ptr<const PaperField> paper;
+  {
+    const PassClock clock(frame.pass_seconds, "paper");
+    paper = paper_field(settings.paper_sheet, film.width(), film.height(), frame.pixel_scale);
+  }
+  if (layer_count > 0) run_passes(film, frame, *paper, layer_count);
+  if (paper_aovs)
+    for (const auto& [name, values] : {std::pair{"paper.height", &paper->height_field}, std::pair{"paper.shade", &paper->shade}}) {
+      const int channel = film.channel_index(name);
+      if (channel < 0) continue;
+      for (int y = 0; y < film.height(); ++y)
+        for (int x = 0; x < film.width(); ++x) film.at(x, y, channel) = (*values)[size_t(y) * film.width() + x];
+    }
+}
+
+void composite_background(ImageBuffer& image, const MediaFrame& frame) {
   const RenderSettings& settings = *frame.settings;
   const float alpha = frame.background_alpha;
-  std::shared_ptr<const PaperField> paper;
-  if (settings.effects) {
-    const int layer_count = media_layer_count(frame);
-    const bool paper_aovs = film.channel_index("paper.height") >= 0 || film.channel_index("paper.shade") >= 0;
-    if (layer_count > 0 || alpha > 0.0f || paper_aovs) {
-      const PassClock clock(frame.pass_seconds, "paper");
-      paper = paper_field(settings.paper_sheet, film.width(), film.height(), frame.pixel_scale);
-    }
-    if (layer_count > 0) run_passes(film, frame, *paper, layer_count);
-    if (paper_aovs)
-      for (const auto& [name, values] : {std::pair{"paper.height", &paper->height_field}, std::pair{"paper.shade", &paper->shade}}) {
-        const int channel = film.channel_index(name);
-        if (channel < 0) continue;
-        for (int y = 0; y < film.height(); ++y)
-          for (int x = 0; x < film.width(); ++x) film.at(x, y, channel) = (*values)[size_t(y) * film.width() + x];
-      }
-  }
-  // The background behind everything: the paper (with its relief), part of the picture.
   if (alpha <= 0.0f) return;
+  // The paper (with its relief) when effects are on: the same sheet the passes mixed on (kept, not made again).
+  const std::shared_ptr<const PaperField> paper =
+      settings.effects ? paper_field(settings.paper_sheet, image.width(), image.height(), frame.pixel_scale) : nullptr;
   const PassClock clock(frame.pass_seconds, "background");
-  tbb::parallel_for(0, film.height(), [&](int y) {
+  tbb::parallel_for(0, image.height(), [&](int y) {
     throw_if_stop_requested();
-    for (int x = 0; x < film.width(); ++x) {
-      float* out = film.pixel(x, y);
+    for (int x = 0; x < image.width(); ++x) {
+      float* out = image.pixel(x, y);
       const float behind = (1.0f - out[3]) * alpha;
       if (behind <= 0.0f) continue;
       const Rgb background = paper ? Rgb((settings.background * paper->shade_at(x, y)).cwiseMin(1.0f)) : settings.background;
@@ -417,6 +423,11 @@ void finish_media_frame(ImageBuffer& film, const MediaFrame& frame) {
       out[3] += behind;
     }
   });
+}
+
+void finish_media_frame(ImageBuffer& film, const MediaFrame& frame) {
+  run_media_passes(film, frame);
+  composite_background(film, frame);
 }
 
 }  // namespace limner

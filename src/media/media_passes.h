@@ -56,4 +56,11 @@ std::vector<std::string> media_aov_names(int layer_count);
 // everything with background_alpha. Nothing else in the film changes.
 void finish_media_frame(ImageBuffer& film, const MediaFrame& frame);
 
+// Its two halves, for a caller that drops the passes' input channels in
+// between (the background then streams a narrower image): the passes and the
+// paper AOVs on `film`, then the background on `image` (R, G, B, A first, the
+// same size), which may be the film itself.
+void run_media_passes(ImageBuffer& film, const MediaFrame& frame);
+void composite_background(ImageBuffer& image, const MediaFrame& frame);
+
 }  // namespace limner

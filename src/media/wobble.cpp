@@ -88,7 +88,7 @@ void wobble_layer(LayerBuffer& layer, const FrameGeometry& g, float pixel_scale)
         const int qx = int(fx) - g.left + (k & 1), qy = int(fy) - g.top + (k >> 1);
         if (qx < 0 || qy < 0 || qx >= g.width || qy >= g.height) continue;
         const size_t q = g.index(qx, qy);
-        if (g.object[q] != g.object[i] || !layer.has(q)) continue;  // off the object: bare paper
+        if (g.object[q] != g.object[i]) continue;  // off the object: bare paper (on it, q has i's paint)
         value += ((k & 1) ? wx : 1.0f - wx) * ((k >> 1) ? wy : 1.0f - wy) * source[q];
       }
       layer.thickness[i] = value;

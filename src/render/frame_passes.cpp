@@ -59,20 +59,28 @@ FramePlan plan_frame(const RenderScene& scene, const RenderOptions& options, con
 }
 
 ImageBuffer finish_frame(ImageBuffer film, const FramePlan& plan, const std::vector<std::string>& channel_names) {
-  finish_media_frame(film, plan.media);
-  if (film.channel_names() == channel_names) return film;
-  const PassClock clock(plan.media.pass_seconds, "channels");
-  ImageBuffer image(film.width(), film.height(), channel_names);
-  std::vector<int> source;
-  for (const std::string& name : channel_names) source.push_back(film.channel_index(name));
-  tbb::parallel_for(0, film.height(), [&](int y) {
-    for (int x = 0; x < film.width(); ++x) {
-      const float* from = film.pixel(x, y);
-      float* to = image.pixel(x, y);
-      for (size_t c = 0; c < source.size(); ++c) to[c] = from[source[c]];
-    }
-  });
-  keep_film_storage(film.release_storage());
+  run_media_passes(film, plan.media);
+  if (film.channel_names() == channel_names) {
+    composite_background(film, plan.media);
+    return film;
+  }
+  ImageBuffer image;
+  {
+    const PassClock clock(plan.media.pass_seconds, "channels");
+    image = ImageBuffer(film.width(), film.height(), channel_names);
+    std::vector<int> source;
+    for (const std::string& name : channel_names) source.push_back(film.channel_index(name));
+    tbb::parallel_for(0, film.height(), [&](int y) {
+      for (int x = 0; x < film.width(); ++x) {
+        const float* from = film.pixel(x, y);
+        float* to = image.pixel(x, y);
+        for (size_t c = 0; c < source.size(); ++c) to[c] = from[source[c]];
+      }
+    });
+    keep_film_storage(film.release_storage());
+  }
+  // After the copy: the background streams the narrower image, not the wide film.
+  composite_background(image, plan.media);
   return image;
 }
 

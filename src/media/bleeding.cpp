@@ -17,37 +17,87 @@ namespace {
 template <int N>
 using Amounts = std::array<float, N>;
 
+// The pixels that bleed, found once for both passes: per pixel its radius
+// and depth tolerance (−1 where it does not bleed, so that nothing counts
+// for it), per row the widest and narrowest radius there (−1: none bleeds).
+struct Centres {
+  std::vector<int> radius;
+  std::vector<float> tolerance;
+  std::vector<int> widest, narrowest;
+
+  Centres(const LayerBuffer& layer, const FrameGeometry& g, float pixel_scale)
+      : radius(layer.thickness.size(), 0), tolerance(layer.thickness.size(), -1.0f), widest(g.height, -1),
+        narrowest(g.height, std::numeric_limits<int>::max()) {
+    // Each object's radius in this image's pixels.
+    std::vector<int> object_radius;
+    for (const MediaLayer* paint : layer.paint_of_object)
+      object_radius.push_back(paint ? std::max(1, int(std::lround(paint->effects.bleeding_radius / pixel_scale))) : 0);
+    tbb::parallel_for(0, g.height, [&](int y) {
+      for (int x = 0; x < g.width; ++x) {
+        const size_t i = g.index(x, y);
+        const MediaLayer* paint = layer.paint(i);
+        if (!paint || !(layer.strength(i, ControlledEffect::Bleeding, paint->effects.bleeding) > 0.0f)) continue;
+        radius[i] = object_radius[size_t(g.object[i])];
+        tolerance[i] = paint->effects.bleeding_depth * g.depth[i];
+        widest[y] = std::max(widest[y], radius[i]);
+        narrowest[y] = std::min(narrowest[y], radius[i]);
+      }
+    });
+  }
+};
+
 // A pass of the separable tent filter over one direction, at the pixels that
 // bleed; `amounts(q)` gives the input at pixel q, `write(i, sum, weights)`
 // takes the weighted sum there. A pixel q counts for the centre i when it is
 // wet (has the layer) at a depth within the centre's tolerance: `wet_depth`
-// is NaN where a pixel is dry, so one comparison decides.
+// is NaN where a pixel is dry, so one comparison decides. A row at a time,
+// one offset at a time over the row (each pixel's sum grows in the order of
+// its offsets, as one pixel at a time would), so the pixels of a row are
+// summed side by side; an offset that does not count adds a weight of 0.
 template <int N, typename Input, typename Output>
-void filter_pass(const LayerBuffer& layer, const FrameGeometry& g, const std::vector<float>& wet_depth,
-                 float pixel_scale, bool along_rows, const Input& amounts, const Output& write) {
+void filter_pass(const Centres& centres, const FrameGeometry& g, const std::vector<float>& wet_depth, bool along_rows,
+                 const Input& amounts, const Output& write) {
   tbb::parallel_for(0, g.height, [&](int y) {
     throw_if_stop_requested();
-    for (int x = 0; x < g.width; ++x) {
-      const size_t i = g.index(x, y);
-      const MediaLayer* paint = layer.paint(i);
-      if (!paint || !(layer.strength(i, ControlledEffect::Bleeding, paint->effects.bleeding) > 0.0f)) continue;
-      const int radius = std::max(1, int(std::lround(paint->effects.bleeding_radius / pixel_scale)));
-      const float centre_depth = g.depth[i], tolerance = paint->effects.bleeding_depth * centre_depth;
-      const int position = along_rows ? x : y, size = along_rows ? g.width : g.height;
-      const long step = along_rows ? 1 : long(g.width);
-      const int k0 = std::max(-radius, -position), k1 = std::min(radius, size - 1 - position);
-      Amounts<N> sum{};
-      float weights = 0.0f;
-      for (int k = k0; k <= k1; ++k) {
-        const size_t q = size_t(long(i) + k * step);
-        if (!(std::abs(wet_depth[q] - centre_depth) <= tolerance)) continue;
-        const float w = 1.0f - float(std::abs(k)) / float(radius + 1);
-        const Amounts<N> a = amounts(q);
-        for (int c = 0; c < N; ++c) sum[c] += w * a[c];
-        weights += w;
+    const int width = g.width, widest = centres.widest[y];
+    if (widest < 0) return;
+    const bool one_radius = centres.narrowest[y] == widest;  // then the weight of an offset is the same for the whole row
+    const size_t row = g.index(0, y);
+    const int* radius = &centres.radius[row];
+    const float* centre_depth = &g.depth[row];
+    const float* tolerance = &centres.tolerance[row];
+    std::vector<Amounts<N>> sum(width, Amounts<N>{});
+    std::vector<float> weights(width, 0.0f);
+    for (int k = -widest; k <= widest; ++k) {
+      // The centres whose pixel at offset k lies in the frame, and where that pixel's row starts.
+      int x0 = 0, x1 = width;
+      size_t first = row;
+      if (along_rows) {
+        x0 = std::max(0, -k);
+        x1 = std::min(width, width - k);
+        first = size_t(long(row) + k);
+      } else {
+        if (y + k < 0 || y + k >= g.height) continue;
+        first = g.index(0, y + k);
       }
-      write(i, sum, weights);
+      const int distance = std::abs(k);
+      const float row_weight = 1.0f - float(distance) / float(widest + 1);
+      auto add = [&](int x, float w) {
+        const Amounts<N> a = amounts(first + size_t(x));
+        for (int c = 0; c < N; ++c) sum[x][c] += w * a[c];
+        weights[x] += w;
+      };
+      if (one_radius) {  // without branches, so that the compiler can vectorise it
+        for (int x = x0; x < x1; ++x)
+          add(x, std::abs(wet_depth[first + size_t(x)] - centre_depth[x]) <= tolerance[x] ? row_weight : 0.0f);
+      } else {
+        for (int x = x0; x < x1; ++x)
+          if (distance <= radius[x] && std::abs(wet_depth[first + size_t(x)] - centre_depth[x]) <= tolerance[x])
+            add(x, 1.0f - float(distance) / float(radius[x] + 1));
+      }
     }
+    for (int x = 0; x < width; ++x)
+      if (tolerance[x] >= 0.0f) write(g.index(x, y), sum[x], weights[x]);
   });
 }
 
@@ -60,6 +110,7 @@ void bleed(LayerBuffer& layer, const FrameGeometry& g, const std::vector<float>&
     if constexpr (N == 1) {
       return Amounts<N>{t};
     } else {
+      if (!layer.has(q)) return Amounts<N>{};  // dry: it counts for no centre
       const Rgb& K = layer.K_at(q);
       const Rgb& S = layer.S_at(q);
       return Amounts<N>{t, t * K[0], t * K[1], t * K[2], t * S[0], t * S[1], t * S[2]};
@@ -68,7 +119,8 @@ void bleed(LayerBuffer& layer, const FrameGeometry& g, const std::vector<float>&
   // The row pass, where a pixel bleeds; elsewhere its own amounts (as the column pass reads them).
   std::vector<Amounts<N>> rows(count);
   tbb::parallel_for(size_t(0), count, [&](size_t i) { rows[i] = layer.has(i) ? original(i) : Amounts<N>{}; });
-  filter_pass<N>(layer, g, wet_depth, pixel_scale, true, original,
+  const Centres centres(layer, g, pixel_scale);
+  filter_pass<N>(centres, g, wet_depth, true, original,
                  [&](size_t i, const Amounts<N>& sum, float weights) {
                    for (int c = 0; c < N; ++c) rows[i][c] = sum[c] / weights;
                  });
@@ -83,7 +135,7 @@ void bleed(LayerBuffer& layer, const FrameGeometry& g, const std::vector<float>&
       S[i] = layer.S_at(i);
     });
   }
-  filter_pass<N>(layer, g, wet_depth, pixel_scale, false, [&](size_t q) { return rows[q]; },
+  filter_pass<N>(centres, g, wet_depth, false, [&](size_t q) { return rows[q]; },
                  [&](size_t i, const Amounts<N>& sum, float weights) {
                    const float b = layer.strength(i, ControlledEffect::Bleeding, layer.paint(i)->effects.bleeding);
                    const Amounts<N> own = original(i);

@@ -16,6 +16,7 @@
 
 #include "io/image_buffer.h"
 #include "look/layer_effects.h"
+#include "media/pass_clock.h"
 #include "scene/scene_desc.h"
 
 #include <string>
@@ -30,6 +31,7 @@ struct MediaFrame {
   // By object index (the film's objectid − 1): the media layers of its look, empty for none.
   std::vector<std::vector<MediaLayer>> object_layers;
   int solo_layer = -1;  // RenderOptions::solo_layer: only this layer is mixed
+  std::vector<PassTime>* pass_seconds = nullptr;  // when set, each pass's time is added there (media/pass_clock.h)
 };
 
 // The most media layers any object has (0: the passes have nothing to do).
@@ -53,5 +55,12 @@ std::vector<std::string> media_aov_names(int layer_count);
 // the background (the paper, with its relief when effects are on) behind
 // everything with background_alpha. Nothing else in the film changes.
 void finish_media_frame(ImageBuffer& film, const MediaFrame& frame);
+
+// Its two halves, for a caller that drops the passes' input channels in
+// between (the background then streams a narrower image): the passes and the
+// paper AOVs on `film`, then the background on `image` (R, G, B, A first, the
+// same size), which may be the film itself.
+void run_media_passes(ImageBuffer& film, const MediaFrame& frame);
+void composite_background(ImageBuffer& image, const MediaFrame& frame);
 
 }  // namespace limner

@@ -14,7 +14,8 @@ void add_image_options(CLI::App& command, RenderArguments& arguments) {
   add_scene_arguments(command, arguments.scene);
   command.add_option("--size", arguments.size, "Image size, e.g. 1920x1080 (sets render.width and render.height).")
       ->type_name("WxH");
-  command.add_option("--spp", arguments.spp, "Samples per pixel (sets render.spp).")
+  command.add_option("--spp", arguments.spp,
+                     "Samples per pixel at most (sets render.spp); adaptive antialiasing stops smooth pixels at spp/16.")
       ->type_name("N")
       ->check(whole_number(1, std::numeric_limits<int>::max()));
   command.add_option("--seed", arguments.seed, "Sample seed (sets render.seed).")

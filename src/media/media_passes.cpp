@@ -1,6 +1,8 @@
 // The frame's image-space media passes and the final Kubelka–Munk mixing
 // over the paper (see media_passes.h).
 #include "media/media_passes.h"
+
+#include "media/pixels_beside.h"
 #include "core/stop_request.h"
 
 #include "media/bleeding.h"
@@ -8,6 +10,7 @@
 #include "media/overlap.h"
 #include "media/paper_grain.h"
 #include "media/pass_clock.h"
+#include "media/pixels_beside.h"
 #include "media/thickness_effects.h"
 #include "media/wobble.h"
 #include "pigment/kubelka_munk.h"
@@ -91,22 +94,9 @@ const MediaLayer* media_layer_at(const MediaFrame& frame, int object, int layer)
 // it: a silhouette, where a wash on this side ends; the nearer side finds
 // this pixel one away. The same for every layer, so found once per frame.
 std::vector<uint8_t> silhouettes(const FrameGeometry& g) {
-  std::vector<uint8_t> silhouette(g.object.size(), 0);
-  tbb::parallel_for(0, g.height, [&](int y) {
-    throw_if_stop_requested();
-    for (int x = 0; x < g.width; ++x) {
-      const size_t i = g.index(x, y);
-      if (g.object[i] < 0) continue;
-      auto behind = [&](int qx, int qy) {
-        if (qx < 0 || qy < 0 || qx >= g.width || qy >= g.height) return false;
-        const size_t q = g.index(qx, qy);
-        if (g.object[q] < 0) return false;
-        return (g.object[q] != g.object[i] && g.depth[q] < g.depth[i]) || g.nearer(q, i);
-      };
-      silhouette[i] = behind(x - 1, y) || behind(x + 1, y) || behind(x, y - 1) || behind(x, y + 1);
-    }
+  return pixels_beside(g, [&](size_t i, size_t q) {
+    return (g.object[q] != g.object[i] && g.depth[q] < g.depth[i]) || g.nearer(q, i);
   });
-  return silhouette;
 }
 
 // Edge darkening: how far each pixel lies inside its wash, and the thickness raised near the end.

@@ -3,6 +3,7 @@
 #include "core/stop_request.h"
 
 #include "media/distance_transform.h"
+#include "media/pixels_beside.h"
 
 #include <tbb/parallel_for.h>
 
@@ -27,20 +28,8 @@ OverlapGlaze overlap_glaze(const LayerBuffer& layer, const FrameGeometry& g, flo
                : nullptr;
   };
   // Pixels beside another object: only within `widest` of one can a wash reach across.
-  std::vector<uint8_t> boundary(count, 0);
-  tbb::parallel_for(0, g.height, [&](int y) {
-    throw_if_stop_requested();
-    for (int x = 0; x < g.width; ++x) {
-      const size_t i = g.index(x, y);
-      if (g.object[i] < 0) continue;
-      auto other = [&](int qx, int qy) {
-        if (qx < 0 || qy < 0 || qx >= g.width || qy >= g.height) return false;
-        const int o = g.object[g.index(qx, qy)];
-        return o >= 0 && o != g.object[i];
-      };
-      boundary[i] = other(x - 1, y) || other(x + 1, y) || other(x, y - 1) || other(x, y + 1);
-    }
-  });
+  const std::vector<uint8_t> boundary =
+      pixels_beside(g, [&](size_t i, size_t q) { return g.object[q] != g.object[i]; });
   const SeedRows near_boundary(boundary, g.width, g.height, widest);
   glaze.thickness.assign(count, 0.0f);
   glaze.from.assign(count, -1);

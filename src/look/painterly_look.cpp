@@ -269,12 +269,14 @@ void PainterlyLook::shade(const ShadingPoint& point, std::span<const LightSample
   };
   bool broken_edge = false;
   if (p.underpainting.edge == EdgeSource::Lines) {
-    // Measured on the film from the silhouette lines: a band of constant width in pixels.
+    // Pal's rim beyond the angle, but only within a band of the silhouette lines measured on
+    // the film: at most edge_width pixels wide, so bumps that turn away inside the outline stay
+    // painted, and thin parts keep their paint where Pal's rim is thinner than the band.
     const float d = point.silhouette_pixels;
     float band = p.underpainting.edge_width;
     if (p.underpainting.edge_noise > 0.0f && std::abs(d - band) < p.underpainting.edge_noise)
       band += p.underpainting.edge_noise * (2.0f * underpainting_noise_.evaluate(noise_point) - 1.0f);
-    broken_edge = d < band;
+    broken_edge = d < band && !(view_angle < threshold);
   } else {
     broken_edge = !(view_angle < threshold) && is_near_silhouette();
   }

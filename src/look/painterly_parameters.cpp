@@ -71,7 +71,7 @@ UvProjectionSpec read_uv(const Parameters& params) {
 }
 
 EdgeSource read_edge_source(const Parameters& params, const std::string& key) {
-  return params.get_choice(key, "normal", {"normal", "lines"}) == "lines" ? EdgeSource::Lines : EdgeSource::Normal;
+  return params.get_choice(key, "lines", {"normal", "lines"}) == "lines" ? EdgeSource::Lines : EdgeSource::Normal;
 }
 
 UnderpaintingParameters read_underpainting(const Parameters& params, const Rgb& base_color) {

@@ -34,9 +34,10 @@ struct UnderpaintingParameters {
   float threshold_degrees = 70.0f;  // [0, 90]
   float noise_degrees = 8.0f;       // ≥ 0: the threshold varies by ±noise
   float noise_scale = 0.15f;        // > 0, in object sizes (half the bounding box diagonal)
-  // `edge: "lines"`: bare (the broken edge) within edge_width ± edge_noise
-  // pixels of the object's visible silhouette lines, instead of beyond the angle.
-  EdgeSource edge = EdgeSource::Normal;
+  // `edge: "lines"` (default): bare (the broken edge) beyond the angle and
+  // within edge_width ± edge_noise pixels of the object's visible silhouette
+  // lines; `"normal"`: beyond the angle near a silhouette (silhouette_band).
+  EdgeSource edge = EdgeSource::Lines;
   float edge_width = 6.0f;          // ≥ 0, pixels
   float edge_noise = 3.0f;          // ≥ 0, pixels: the width varies by ± this
 };
@@ -51,7 +52,7 @@ struct OutlineParameters {
   bool above_strokes = false; // the thesis paints it under the strokes
   // `source: "lines"`: no V·N band; the silhouette lines drawn as strokes
   // `width` pixels wide whose width varies by ± noise/threshold (Pal's noise).
-  EdgeSource source = EdgeSource::Normal;
+  EdgeSource source = EdgeSource::Lines;
   float width = 3.0f;         // ≥ 0, pixels
 };
 

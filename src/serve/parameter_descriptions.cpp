@@ -309,18 +309,18 @@ std::vector<Row> painterly_rows() {
       D("painterly:underpainting.noise", "The threshold varies by ± this many degrees.").slider(0, 30, 0.5),
       D("painterly:underpainting.noise_scale", "Feature size of the threshold's noise, in object sizes.")
           .slider(0.01, 1, 0.01),
-      D("painterly:underpainting.edge", "normal: bare beyond the angle; lines: bare near the silhouette lines."),
-      D("painterly:underpainting.edge_width", "edge lines: bare within this many pixels of a silhouette line.")
+      D("painterly:underpainting.edge", "lines (default): bare beyond the angle only near the silhouette lines; normal: Pal's V·N model."),
+      D("painterly:underpainting.edge_width", "edge lines: bare (beyond the angle) only within this many pixels of a silhouette line.")
           .slider(0, 40, 0.5),
       D("painterly:underpainting.edge_noise", "edge lines: that width varies by ± this many pixels.").slider(0, 20, 0.5),
-      D("painterly:outline", "A broken outline where V·N is below a threshold."),
+      D("painterly:outline", "A broken outline: the silhouette lines as noisy strokes, or where V·N is below a threshold."),
       D("painterly:outline.color", "The outline's colour."),
       D("painterly:outline.opacity", "The outline's opacity; 0 turns it off.").slider(0, 1, 0.01),
       D("painterly:outline.threshold", "Drawn where V·N < threshold + noise: larger is thicker.").slider(0, 1, 0.01),
       D("painterly:outline.noise", "The threshold varies by ± this, so the line breaks.").slider(0, 1, 0.01),
       D("painterly:outline.noise_scale", "Feature size of the outline's noise, in object sizes.").slider(0.01, 1, 0.01),
       D("painterly:outline.above_strokes", "Paint the outline over the strokes instead of under them (blend only)."),
-      D("painterly:outline.source", "normal: the V·N band; lines: the silhouette lines drawn as noisy strokes."),
+      D("painterly:outline.source", "lines (default): the silhouette lines drawn as noisy strokes; normal: Pal's V·N band."),
       D("painterly:outline.width", "source lines: the strokes' mean width in pixels.").slider(0, 20, 0.1),
       D("painterly:strokes", "The layers of tiled, jittered brush strokes."),
       D("painterly:strokes.layers", "Stroke layers N; layer k tiles texture space k×k times.").slider(0, 8, 1),

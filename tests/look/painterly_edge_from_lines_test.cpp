@@ -1,9 +1,10 @@
 // Painterly's broken edge and outline from the silhouette lines (issue 14):
 // on a sphere of radius R pixels, Pal's rim beyond the angle θ between V and
 // N is R·(1 − sin θ) wide, so it widens with the sphere; measured from the
-// silhouette line (`underpainting.edge: "lines"`) it is edge_width pixels
-// wide at any radius. `outline.source: "lines"` replaces the V·N outline by
-// the silhouette strokes, outline.width wide with Pal's noise on the width.
+// silhouette line (`underpainting.edge: "lines"`, the default) it is Pal's
+// rim cut to edge_width pixels, so edge_width at any radius with threshold 0.
+// `outline.source: "lines"` replaces the V·N outline by the silhouette
+// strokes, outline.width wide with Pal's noise on the width.
 #include "look/lined_look.h"
 #include "render/renderer.h"
 #include "render/scene_lines.h"
@@ -51,7 +52,8 @@ float bare_rim_width(float radius, const std::string& underpainting) {
 }
 
 TEST(PainterlyEdgeFromLines, TheBandFromTheLinesHasOneWidthInPixelsAtAnyRadius) {
-  const std::string from_lines = R"({"edge": "lines", "edge_width": 5, "edge_noise": 0})";
+  // Threshold 0: every angle is beyond it, so the band alone decides.
+  const std::string from_lines = R"({"edge": "lines", "threshold": 0, "noise": 0, "edge_width": 5, "edge_noise": 0})";
   for (const float radius : {0.6f, 1.5f}) {  // 30 and 75 pixels
     EXPECT_NEAR(bare_rim_width(radius, from_lines), 5.0f, 0.5f) << "radius " << radius;
   }
@@ -59,10 +61,21 @@ TEST(PainterlyEdgeFromLines, TheBandFromTheLinesHasOneWidthInPixelsAtAnyRadius) 
 
 TEST(PainterlyEdgeFromLines, TheBandFromTheNormalWidensWithTheRadius) {
   // Bare beyond θ = 60°: R·(1 − sin 60°) = 0.134·R pixels (where the band estimate allows: all of it on a sphere).
-  const std::string from_normal = R"({"threshold": 60, "noise": 0})";
+  const std::string from_normal = R"({"edge": "normal", "threshold": 60, "noise": 0})";
   for (const float radius : {0.6f, 1.5f}) {
     const float R = radius * float(kSize) / kViewHeight;
     EXPECT_NEAR(bare_rim_width(radius, from_normal), R * (1.0f - std::sin(radians(60.0f))), 0.6f) << "radius " << radius;
+  }
+}
+
+TEST(PainterlyEdgeFromLines, TheDefaultRimIsPalsWhereItIsNarrowerThanTheBand) {
+  // The default edge: bare beyond θ = 70° and within edge_width = 5 px of the silhouette, so
+  // min(R·(1 − sin 70°), 5): 1.8 px on a sphere of 30 px (a thin part keeps its paint), 5 px on 95 px.
+  const std::string by_default = R"({"threshold": 70, "noise": 0, "edge_width": 5, "edge_noise": 0})";
+  for (const float radius : {0.6f, 1.9f}) {
+    const float R = radius * float(kSize) / kViewHeight;
+    EXPECT_NEAR(bare_rim_width(radius, by_default), std::min(5.0f, R * (1.0f - std::sin(radians(70.0f)))), 0.6f)
+        << "radius " << radius;
   }
 }
 
@@ -107,7 +120,7 @@ TEST(PainterlyEdgeFromLines, IdenticalForAnyThreadCount) {
     "lights": [{"type": "directional", "direction": [-1, -1, -1]}],
     "objects": [{"mesh": "builtin:sphere", "style": "paint"},
                 {"mesh": "builtin:sphere", "style": "paint", "transform": {"translate": [0.9, 0.2, 1], "scale": 0.6}}],
-    "styles": {"paint": {"look": "painterly", "underpainting": {"edge": "lines", "edge_width": 4, "edge_noise": 2},
+    "styles": {"paint": {"look": "painterly", "underpainting": {"edge": "lines", "threshold": 0, "edge_width": 4, "edge_noise": 2},
                          "outline": {"source": "lines"}}}
   })");
   const RenderScene scene(desc);  // keeps a reference to desc

@@ -12,6 +12,7 @@
 
 #include "support/image_files.h"
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <unistd.h>
 
 #include <cmath>
@@ -20,11 +21,20 @@
 namespace limner {
 namespace {
 
+// Pal's own model of the broken edge and the outline, from V·N at the point:
+// the default source, the renderer's silhouette lines, is not known at a
+// single shading point, so the style's `edge`/`source` default to "normal" here.
 std::unique_ptr<PainterlyLook> make_look(const std::string& style_json) {
-  auto document = JsonDocument::parse_text(style_json, "style.json");
+  nlohmann::json style = nlohmann::json::parse(style_json);
+  nlohmann::json pal = {{"underpainting", {{"edge", "normal"}}}, {"outline", {{"source", "normal"}}}};
+  pal.merge_patch(style);
+  auto document = JsonDocument::parse_text(pal.dump(), "style.json");
   const Parameters params(document, JsonPointer());
   std::unique_ptr<Look> look = create_look("painterly", params, LookContext{}, params.location());
-  return std::unique_ptr<PainterlyLook>(static_cast<PainterlyLook*>(look.release()));
+  auto* painterly = dynamic_cast<PainterlyLook*>(look.get());
+  if (!painterly) throw std::logic_error("create_look(\"painterly\") made another look");
+  look.release();
+  return std::unique_ptr<PainterlyLook>(painterly);
 }
 
 // A point whose normal makes `angle_degrees` with the view direction V = +Z.

@@ -36,8 +36,8 @@ Vec2f film_position(int px, int py) {
 
 TEST(PainterlyRender, BareRimAndOutlineLieExactlyAtTheirThresholds) {
   const SceneDesc scene = scene_from_json(sphere_scene(R"({"look": "painterly",
-      "underpainting": {"color": [0.1, 0.3, 0.6], "threshold": 60, "noise": 0},
-      "outline": {"color": [0.9, 0.2, 0.1], "opacity": 1, "threshold": 0.65, "noise": 0},
+      "underpainting": {"color": [0.1, 0.3, 0.6], "threshold": 60, "noise": 0, "edge": "normal"},
+      "outline": {"color": [0.9, 0.2, 0.1], "opacity": 1, "threshold": 0.65, "noise": 0, "source": "normal"},
       "strokes": {"layers": 0}})"));
   const RenderScene render_scene(scene);
   const ImageBuffer image = render_image(render_scene, RenderOptions{});

@@ -66,7 +66,7 @@ TEST(PainterlySilhouetteBand, ASphereKeepsItsRimAndANarrowBandBoundsIt) {
       "lights": [{"type": "directional", "direction": [-1, -1, -1]}],
       "objects": [{"mesh": "builtin:sphere", "style": "paint"}],
       "styles": {"paint": {"look": "painterly", "silhouette_band": )" + band + R"(,
-                 "underpainting": {"threshold": 50, "noise": 0}, "outline": {"opacity": 0}}}
+                 "underpainting": {"threshold": 50, "noise": 0, "edge": "normal"}, "outline": {"opacity": 0}}}
     })";
     const SceneDesc desc = scene_from_json(text);
     const RenderScene scene(desc);  // keeps a reference to desc
@@ -104,7 +104,7 @@ TEST(PainterlySilhouetteBand, TheBareRimShowsWhatIsBehindTheObject) {
       "lights": [{"type": "directional", "direction": [-1, -1, -1]}],
       "objects": [)" + sphere + R"({"mesh": "builtin:plane", "style": "backdrop",
                    "transform": {"translate": [0, 0, -2], "rotate": [90, 0, 0], "scale": 3}}],
-      "styles": {"paint": {"look": "painterly", "underpainting": {"threshold": 50, "noise": 0}, "outline": {"opacity": 0}},
+      "styles": {"paint": {"look": "painterly", "underpainting": {"threshold": 50, "noise": 0, "edge": "normal"}, "outline": {"opacity": 0}},
                  "backdrop": {"look": "phong"}}
     })";
     const SceneDesc desc = scene_from_json(text);

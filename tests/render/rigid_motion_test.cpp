@@ -109,7 +109,8 @@ void expect_paint_to_follow_the_object(const std::string& look) {
         unshifted += std::abs(first.at(x, y, c) - second.at(x, y, c));
       }
     }
-  ASSERT_GT(count, 1000);
+  // Enough pixels for the means (painterly leaves a bare band about 6 pixels wide along every silhouette line).
+  ASSERT_GT(count, 600);
   EXPECT_LT(shifted, 0.2 * unshifted) << look << ": mean difference moved with the object " << shifted / (3 * count)
                                         << ", left in place " << unshifted / (3 * count);
 }

@@ -1,18 +1,15 @@
 #include "app/commands.h"
 
-#include "core/error.h"
+#include "core/failure_report.h"
 
 #include <iostream>
 
 namespace limner::app {
 
 int report_failure(const std::exception& error) {
-  if (const auto* located = dynamic_cast<const limner::Error*>(&error)) {
-    std::cerr << located->formatted() << "\n";
-    return located->kind() == ErrorKind::BadInput ? 2 : 1;
-  }
-  std::cerr << "limner: error: " << error.what() << "\n";
-  return 1;
+  const FailureReport report = describe_failure(error);
+  std::cerr << report.text << "\n";
+  return report.exit_status;
 }
 
 }  // namespace limner::app

@@ -1,5 +1,6 @@
 #include "io/image_comparison.h"
 
+#include "core/check.h"
 #include "core/error.h"
 
 #include <cmath>
@@ -9,8 +10,8 @@ namespace limner {
 namespace {
 
 void check_comparable(const ImageBuffer& a, const ImageBuffer& b) {
-  if (a.width() != b.width() || a.height() != b.height() || a.channel_count() < 4 || b.channel_count() < 4)
-    throw_render_error("images of different sizes, or without RGBA, cannot be compared");
+  LIMNER_CHECK(a.width() == b.width() && a.height() == b.height() && a.channel_count() >= 4 && b.channel_count() >= 4,
+               "images of different sizes, or without RGBA, cannot be compared");
 }
 
 double luminance(const ImageBuffer& image, int x, int y) {

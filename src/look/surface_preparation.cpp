@@ -2,6 +2,7 @@
 // 2001, §4) and its process-wide cache; see surface_preparation.h.
 #include "look/surface_preparation.h"
 
+#include "core/check.h"
 #include "core/idle_eviction.h"
 #include "core/random.h"
 
@@ -244,7 +245,7 @@ std::shared_ptr<const PreparedSurface> prepare_object_surface(const PreparedObje
   // object space on the surface, Lum & Ma 2001 §4), and shaded on whichever
   // shape this frame gives it: same triangles, same vertex order.
   if (object.paint_surface) return prepare_surface(object.paint_surface, orientation, where);
-  if (!object.render_mesh) throw_render_error("watercolor: an object has no mesh to prepare");
+  LIMNER_CHECK(object.render_mesh, "watercolor: an object has no mesh to prepare");
   return prepare_surface(std::make_shared<const RefinedSurface>(object.render_mesh, 0, where), orientation, where);
 }
 

@@ -5,6 +5,8 @@
 // 1997. See watercolor_look.h.
 #include "look/watercolor_look.h"
 
+#include "core/check.h"
+
 #include "geometry/triangle_edges.h"
 #include "look/object_size.h"
 #include "look/watercolor_lighting.h"
@@ -174,8 +176,8 @@ void WatercolorLook::shade(const ShadingPoint& point, std::span<const LightSampl
   const size_t layer_count = parameters_.layers.size();
   const size_t aov_size = aov_size_;
   if (result.aov.size() != aov_size) result.aov.assign(aov_size, 0.0f);
-  if (point.object_index < 0 || size_t(point.object_index) >= objects_.size() || !objects_[point.object_index])
-    throw_render_error("watercolor: object " + std::to_string(point.object_index) + " was not prepared");
+  LIMNER_CHECK(point.object_index >= 0 && size_t(point.object_index) < objects_.size() && objects_[point.object_index],
+               "watercolor: object " + std::to_string(point.object_index) + " was not prepared");
   const ObjectState& state = *objects_[point.object_index];
   const PreparedSurface& surface = *state.surface;
   float* aov = result.aov.data();

@@ -3,6 +3,7 @@
 #include "media/media_passes.h"
 
 #include "media/pixels_beside.h"
+#include "core/check.h"
 #include "core/stop_request.h"
 
 #include "media/bleeding.h"
@@ -27,7 +28,7 @@ namespace {
 
 int channel_or_fail(const ImageBuffer& film, const std::string& name) {
   const int index = film.channel_index(name);
-  if (index < 0) throw_render_error("media passes: the film has no channel '" + name + "'");
+  LIMNER_CHECK(index >= 0, "media passes: the film has no channel '" + name + "'");
   return index;
 }
 

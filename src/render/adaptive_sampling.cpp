@@ -1,5 +1,6 @@
 #include "render/adaptive_sampling.h"
 
+#include "core/check.h"
 #include "core/error.h"
 
 #include <algorithm>
@@ -33,8 +34,8 @@ bool differ(const ImageBuffer& film, const PixelProbe& a, const PixelProbe& b, i
 
 std::vector<uint8_t> pixels_to_refine(const ImageBuffer& film, const std::vector<PixelProbe>& probes, float threshold) {
   const int width = film.width(), height = film.height();
-  if (probes.size() != size_t(width) * size_t(height) || film.channel_count() < 4)
-    throw_render_error("adaptive sampling: the first pass does not match the film");
+  LIMNER_CHECK(probes.size() == size_t(width) * size_t(height) && film.channel_count() >= 4,
+               "adaptive sampling: the first pass does not match the film");
   std::vector<uint8_t> refine(probes.size(), 0);
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x) {

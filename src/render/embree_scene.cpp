@@ -1,5 +1,6 @@
 #include "render/embree_scene.h"
 
+#include "core/check.h"
 #include "core/error.h"
 #include "core/stop_request.h"
 
@@ -119,8 +120,8 @@ EmbreeMeshScene::EmbreeMeshScene(std::shared_ptr<EmbreeDevice> device, const Tri
 }
 
 void EmbreeMeshScene::refit(const TriangleMesh& pose) {
-  if (motion_ != MeshMotion::Deforming || pose.positions.size() != vertices_ || pose.triangles.size() != triangles_)
-    throw_render_error("an Embree BVH was refitted to a mesh of other triangles, or built as rigid");
+  LIMNER_CHECK(motion_ == MeshMotion::Deforming && pose.positions.size() == vertices_ && pose.triangles.size() == triangles_,
+               "an Embree BVH was refitted to a mesh of other triangles, or built as rigid");
   copy_positions(pose, static_cast<float*>(rtcGetGeometryBufferData(geometry_, RTC_BUFFER_TYPE_VERTEX, 0)));
   rtcUpdateGeometryBuffer(geometry_, RTC_BUFFER_TYPE_VERTEX, 0);
   rtcCommitGeometry(geometry_);
@@ -145,7 +146,7 @@ unsigned EmbreeScene::add_mesh(const TriangleMesh& mesh) {
 }
 
 unsigned EmbreeScene::add_mesh(std::shared_ptr<const EmbreeMeshScene> mesh) {
-  if (!mesh || mesh->device() != device_) throw_render_error("an Embree mesh scene was added to a scene of another device");
+  LIMNER_CHECK(mesh && mesh->device() == device_, "an Embree mesh scene was added to a scene of another device");
   mesh_scenes_.push_back(std::move(mesh));
   return unsigned(mesh_scenes_.size() - 1);
 }

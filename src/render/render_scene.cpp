@@ -1,5 +1,7 @@
 #include "render/render_scene.h"
 
+#include "core/check.h"
+
 #include "render/embree_mesh_cache.h"
 #include "render/render_mesh_cache.h"
 #include "render/scene_extent.h"
@@ -92,8 +94,8 @@ RenderScene::RenderScene(const SceneDesc& scene, const RenderSceneOptions& optio
     if (object.rest_mesh) {
       target.prepared.paint_surface = surfaces[{object.rest_mesh.get(), object.subdivision}];
       target.prepared.rest_render_mesh = target.prepared.paint_surface->mesh();
-      if (target.prepared.rest_render_mesh->triangles != target.prepared.render_mesh->triangles)
-        throw_render_error("object '" + object.name + "': its deformed mesh does not match its rest mesh");
+      LIMNER_CHECK(target.prepared.rest_render_mesh->triangles == target.prepared.render_mesh->triangles,
+                   "object '" + object.name + "': its deformed mesh does not match its rest mesh");
     }
     const TriangleMesh* mesh = target.prepared.render_mesh.get();
     auto id = mesh_ids.find(mesh);

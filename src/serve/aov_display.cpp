@@ -1,5 +1,6 @@
 #include "serve/aov_display.h"
 
+#include "core/check.h"
 #include "core/color.h"
 #include "core/error.h"
 #include "core/random.h"
@@ -43,7 +44,7 @@ ImageBuffer aov_display_image(const ImageBuffer& film, const AovChannel& channel
   std::vector<int> indices;
   for (const std::string& name : names) {
     const int index = film.channel_index(name);
-    if (index < 0) throw_render_error("the film has no channel " + name + " for AOV " + channel.name);
+    LIMNER_CHECK(index >= 0, "the film has no channel " + name + " for AOV " + channel.name);
     indices.push_back(index);
   }
   const int alpha = film.channel_index("A");

@@ -1,6 +1,7 @@
 #include "serve/preview_server.h"
 
 #include "core/error.h"
+#include "core/failure_report.h"
 #include "core/json_nesting.h"
 #include "core/stop_request.h"
 #include "serve/web_assets.h"
@@ -337,10 +338,8 @@ void PreviewServer::add_routes() {
     } catch (const StopRequested&) {
       // A signal stops the server: the edit or preview being prepared stopped with it.
       return send_error(response, 503, "limner serve is stopping");
-    } catch (const Error& error) {
-      message = error.formatted();
     } catch (const std::exception& error) {
-      message = error.what();
+      message = describe_failure(error).text;
     } catch (...) {
     }
     log("limner: " + request.method + " " + request.path + " failed: " + message);

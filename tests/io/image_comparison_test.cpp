@@ -2,7 +2,7 @@
 // answer is known.
 #include "io/image_comparison.h"
 
-#include "core/error.h"
+#include "core/check.h"
 
 #include <gtest/gtest.h>
 
@@ -29,7 +29,7 @@ TEST(ImageComparison, KnownDistances) {
   const double similarity = luminance_ssim(a, b);
   EXPECT_LT(similarity, 1.0);
   EXPECT_GT(similarity, 0.8);
-  EXPECT_THROW(rgba_rmse(a, gradient(16, 16, 0.0f)), Error);
+  EXPECT_THROW(rgba_rmse(a, gradient(16, 16, 0.0f)), InvariantViolation);  // a caller's mistake, not bad input
 }
 
 }  // namespace

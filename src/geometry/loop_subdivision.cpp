@@ -12,6 +12,7 @@
 #include <opensubdiv/far/topologyRefinerFactory.h>
 
 #include <tbb/blocked_range.h>
+#include <tbb/parallel_invoke.h>
 #include <tbb/parallel_for.h>
 
 #include <cmath>
@@ -128,18 +129,35 @@ LoopRefinement refine_loop(const TriangleMesh& control, int level, const SourceL
   throw_if_stop_requested();
 
   const Far::TopologyLevel& last = result.refiner->GetLevel(level);
+  const int vertex_count = last.GetNumVertices();
+  TriangleMesh& mesh = result.mesh;
+  // Texture coordinates and vertex colours refined and taken to the limit as the positions are.
+  auto refine_attribute = [&]<int N, typename Value>(const std::vector<Value>& values, std::vector<Value>& out) {
+    if (values.empty()) return;
+    std::vector<Primvar<N>> primvars(values.size());
+    for (size_t v = 0; v < values.size(); ++v)
+      for (int i = 0; i < N; ++i) primvars[v].value[i] = values[v][i];
+    const std::vector<Primvar<N>> limit = refine_to_limit<N>(*result.refiner, primvars, nullptr, nullptr);
+    out.resize(vertex_count);
+    for (int v = 0; v < vertex_count; ++v)
+      for (int i = 0; i < N; ++i) out[v][i] = float(limit[v].value[i]);
+  };
   std::vector<Primvar<3>> positions(control.positions.size());
   for (size_t v = 0; v < positions.size(); ++v)
     for (int i = 0; i < 3; ++i) positions[v].value[i] = control.positions[v][i];
-  std::vector<Primvar<3>> tangent1, tangent2;
-  const std::vector<Primvar<3>> limit_positions = refine_to_limit<3>(*result.refiner, positions, &tangent1, &tangent2);
+  std::vector<Primvar<3>> tangent1, tangent2, limit_positions;
+  // OpenSubdiv interpolates a primvar one level at a time on one thread; the
+  // primvars are independent, so each goes through the levels on its own
+  // (the same arithmetic in the same order as one after the other).
+  tbb::parallel_invoke([&] { limit_positions = refine_to_limit<3>(*result.refiner, positions, &tangent1, &tangent2); },
+                       [&] { refine_attribute.template operator()<2>(control.uvs, mesh.uvs); },
+                       [&] { refine_attribute.template operator()<2>(control.uvs1, mesh.uvs1); },
+                       [&] { refine_attribute.template operator()<4>(control.colors, mesh.colors); });
   result.last_level_points.resize(positions.size() * 3);
   for (size_t v = 0; v < positions.size(); ++v)
     for (int i = 0; i < 3; ++i) result.last_level_points[v * 3 + i] = positions[v].value[i];
 
-  TriangleMesh& mesh = result.mesh;
   mesh.name = control.name;
-  const int vertex_count = last.GetNumVertices();
   mesh.positions.resize(vertex_count);
   mesh.normals.resize(vertex_count);
   mesh.triangles.resize(last.GetNumFaces());
@@ -174,20 +192,6 @@ LoopRefinement refine_loop(const TriangleMesh& control, int level, const SourceL
       if (mesh.normals[v].isZero()) mesh.normals[v] = faces_only.normals[v];
   }
 
-  // Texture coordinates and vertex colours refined and taken to the limit as the positions are.
-  auto refine_attribute = [&]<int N, typename Value>(const std::vector<Value>& values, std::vector<Value>& out) {
-    if (values.empty()) return;
-    std::vector<Primvar<N>> primvars(values.size());
-    for (size_t v = 0; v < values.size(); ++v)
-      for (int i = 0; i < N; ++i) primvars[v].value[i] = values[v][i];
-    const std::vector<Primvar<N>> limit = refine_to_limit<N>(*result.refiner, primvars, nullptr, nullptr);
-    out.resize(vertex_count);
-    for (int v = 0; v < vertex_count; ++v)
-      for (int i = 0; i < N; ++i) out[v][i] = float(limit[v].value[i]);
-  };
-  refine_attribute.template operator()<2>(control.uvs, mesh.uvs);
-  refine_attribute.template operator()<2>(control.uvs1, mesh.uvs1);
-  refine_attribute.template operator()<4>(control.colors, mesh.colors);
   return result;
 }
 

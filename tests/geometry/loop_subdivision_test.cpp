@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <tbb/task_arena.h>
+
 #include <cmath>
 
 namespace limner {
@@ -134,6 +136,41 @@ TEST(LoopSubdivision, UvsFollowTheLimitLikePositions) {
     EXPECT_NEAR(refined.uvs[v].y(), refined.positions[v].y(), 1e-5f);
     EXPECT_NEAR(refined.positions[v].z(), 0.0f, 1e-6f);
     EXPECT_NEAR(refined.normals[v].z(), 1.0f, 1e-5f);
+  }
+}
+
+TEST(LoopSubdivision, EveryAttributeFollowsTheLimitForAnyThreadCount) {
+  // The primvars go through the levels side by side (one task each): with
+  // both UV sets and the colours linear in position they all come out as the
+  // refined positions say, and the same bytes for 1, 2 and 8 threads.
+  TriangleMesh plane = test::height_field(1.0, 6, [](double, double) { return 0.0; });
+  plane.uvs.clear();
+  for (const Vec3f& p : plane.positions) {
+    plane.uvs.push_back(Vec2f(p.x(), p.y()));
+    plane.uvs1.push_back(Vec2f(p.y(), 2.0f * p.x()));
+    plane.colors.push_back(Vec4f(p.x(), p.y(), p.x() + p.y(), 1.0f));
+  }
+  std::vector<TriangleMesh> refined;
+  for (int threads : {1, 2, 8}) {
+    tbb::task_arena arena(threads);
+    arena.execute([&] { refined.push_back(loop_subdivide(plane, 3)); });
+  }
+  const TriangleMesh& mesh = refined[0];
+  ASSERT_EQ(mesh.uvs1.size(), mesh.vertex_count());
+  ASSERT_EQ(mesh.colors.size(), mesh.vertex_count());
+  for (size_t v = 0; v < mesh.vertex_count(); ++v) {
+    const Vec3f& p = mesh.positions[v];
+    EXPECT_NEAR(mesh.uvs1[v].x(), p.y(), 1e-5f);
+    EXPECT_NEAR(mesh.uvs1[v].y(), 2.0f * p.x(), 1e-5f);
+    EXPECT_NEAR(mesh.colors[v].z(), p.x() + p.y(), 1e-5f);
+    EXPECT_NEAR(mesh.colors[v].w(), 1.0f, 1e-6f);
+  }
+  for (size_t k = 1; k < refined.size(); ++k) {
+    EXPECT_EQ(refined[k].positions, mesh.positions);
+    EXPECT_EQ(refined[k].normals, mesh.normals);
+    EXPECT_EQ(refined[k].uvs, mesh.uvs);
+    EXPECT_EQ(refined[k].uvs1, mesh.uvs1);
+    EXPECT_EQ(refined[k].colors, mesh.colors);
   }
 }
 

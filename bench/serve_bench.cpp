@@ -19,7 +19,12 @@
 //   subdivision 4   the teapot's level set to 4 and 3 in turn, every cache
 //             emptied before each edit, so each is a cold geometry edit:
 //             subdivision, limit curvature, orientation, streamlines, Fast
-//             LIC and the BVH made anew (issue 16's target: <= 1.5 s)
+//             LIC and the BVH made anew (issue 16's target: <= 1.5 s). Each
+//             preview level is subdivided for its own size (render.dicing_rate):
+//             the first image needs level 1, the full 640x480 one level 4
+//   subdivision 4, whole   the same with render.dicing_rate 0: every level,
+//             the first too, waits for the whole level-4 preparation (as
+//             every level did before dicing)
 // Baseline, in the same process: rendering the first level's image alone on
 // the already prepared scene (no reload, no HTTP, no PNG), so the ratio shows
 // what an edit costs beyond the pixels. Target: first image <= 100 ms.
@@ -88,7 +93,9 @@ bool measure_edit(httplib::Client& client, const OrderedJson& document, Latency&
 
 }  // namespace
 
-int main() {
+// Arguments name the edits to run (default: all), e.g. "subdivision 4".
+int main(int argc, char** argv) {
+  const std::vector<std::string> only(argv + 1, argv + argc);
   const std::filesystem::path folder = std::filesystem::temp_directory_path() / "limner-serve-bench";
   std::filesystem::create_directories(folder);
   PreviewSession session(preview_source_for_demo(folder));
@@ -125,6 +132,10 @@ int main() {
       {"orient", [](OrderedJson& d, int i) { d["styles"]["watercolor"]["orientation"]["seed"] = 100 + i; }},
       {"paint, no BVH cache", [](OrderedJson& d, int i) { d["styles"]["watercolor"]["layers"][0]["paint"] = i % 2 ? "hansa_yellow" : "brilliant_orange"; }, true},
       {"subdivision 4", [](OrderedJson& d, int i) { d["objects"][0]["subdivision"] = i % 2 ? 3 : 4; }, false, true},
+      {"subdivision 4, whole", [](OrderedJson& d, int i) {
+         d["objects"][0]["subdivision"] = i % 2 ? 3 : 4;
+         d["render"]["dicing_rate"] = 0;
+       }, false, true},
   };
   // The baseline: level 0's pixels alone, on the prepared scene.
   const SceneDesc scene = load_demo_scene();
@@ -148,8 +159,9 @@ int main() {
   std::printf("  %-20s %28s %10s %30s\n", "edit", "first image ms (median/max)", "/baseline", "fully refined ms (median/max)");
   double worst_first_median = 0.0;
   for (const Edit& edit : edits) {
+    if (!only.empty() && std::find(only.begin(), only.end(), edit.name) == only.end()) continue;
     Latency latency;
-    for (int i = 0; i <= (edit.cold ? 6 : runs); ++i) {
+    for (int i = 0; i <= (edit.cold ? 4 : runs); ++i) {
       OrderedJson document = base;
       edit.apply(document, i + 1);
       Latency* target = &latency;
@@ -168,8 +180,9 @@ int main() {
     if (std::string(edit.name) != "orient" && !edit.empty_bvh_cache && !edit.cold) worst_first_median = std::max(worst_first_median, median(latency.first));
   }
 
-  std::printf("  slowest median first image of a look, light, camera or texture edit: %.1f ms (target <= 100 ms: %s)\n",
-              worst_first_median, worst_first_median <= 100.0 ? "met" : "NOT met");
+  if (only.empty())
+    std::printf("  slowest median first image of a look, light, camera or texture edit: %.1f ms (target <= 100 ms: %s)\n",
+                worst_first_median, worst_first_median <= 100.0 ? "met" : "NOT met");
   server.stop();
   serving.join();
   std::filesystem::remove_all(folder);

@@ -38,6 +38,7 @@
 #include <cstdio>
 #include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace {
@@ -157,12 +158,23 @@ void bench_preview() {
 
 }  // namespace
 
-int main() {
-  bench_preparation("teapot (the demo)", load_demo_scene({}), 5);
-  bench_preparation("torus, about a million triangles",
-                    load_demo_scene({"objects.0.mesh=builtin:torus", "objects.0.subdivision=4"}), 1);
-  bench_preparation("a torus of 1,048,576 triangles made in the bench, not subdivided", million_triangle_scan(), 3);
-  bench_watercolor_against_phong();
-  bench_preview();
+// Arguments name the parts to run (default: all): teapot, teapot4 (the demo
+// at level 4, the serve edit's mesh), torus, scan, render, preview.
+int main(int argc, char** argv) {
+  const std::vector<std::string> parts(argv + 1, argv + argc);
+  auto wanted = [&](const char* part) {
+    return parts.empty() || std::find(parts.begin(), parts.end(), part) != parts.end();
+  };
+  if (wanted("teapot")) bench_preparation("teapot (the demo)", load_demo_scene({}), 5);
+  if (wanted("teapot4"))
+    bench_preparation("teapot at level 4 (the serve edit's mesh)",
+                      load_demo_scene({"objects.0.subdivision=4", "render.dicing_rate=0"}), 1);
+  if (wanted("torus"))
+    bench_preparation("torus, about a million triangles",
+                      load_demo_scene({"objects.0.mesh=builtin:torus", "objects.0.subdivision=4", "render.dicing_rate=0"}), 1);
+  if (wanted("scan"))
+    bench_preparation("a torus of 1,048,576 triangles made in the bench, not subdivided", million_triangle_scan(), 3);
+  if (wanted("render")) bench_watercolor_against_phong();
+  if (wanted("preview")) bench_preview();
   return 0;
 }

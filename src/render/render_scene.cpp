@@ -5,6 +5,7 @@
 #include "render/embree_mesh_cache.h"
 #include "render/render_mesh_cache.h"
 #include "render/scene_extent.h"
+#include "render/screen_dicing.h"
 
 #include <tbb/parallel_for.h>
 
@@ -46,8 +47,24 @@ const Look* RenderScene::look_for(const ObjectDesc& object, const RenderSceneOpt
   return found->second.get();
 }
 
+std::vector<int> RenderScene::subdivision_levels(const SceneDesc& scene, const RenderSceneOptions& options) {
+  const int width = options.dicing_width > 0 ? options.dicing_width : scene.render.width;
+  const int height = options.dicing_height > 0 ? options.dicing_height : scene.render.height;
+  const Camera camera(scene.camera, width, height);
+  std::vector<int> levels;
+  for (const ObjectDesc& object : scene.objects) {
+    // A deforming object is diced by its rest mesh, as it is painted (the same level every frame it keeps its size).
+    const TriangleMesh* control = object.rest_mesh ? object.rest_mesh.get() : object.mesh.get();
+    levels.push_back(control ? screen_subdivision_level(*control, object.transform, object.subdivision, camera,
+                                                        scene.render.dicing_rate)
+                             : object.subdivision);
+  }
+  return levels;
+}
+
 RenderScene::RenderScene(const SceneDesc& scene, const RenderSceneOptions& options)
-    : scene_(scene), camera_(scene.camera, scene.render.width, scene.render.height) {
+    : scene_(scene), camera_(scene.camera, scene.render.width, scene.render.height),
+      levels_(subdivision_levels(scene, options)) {
   check_scene_extent(scene, camera_);  // before anything reaches Embree
   // Every style is turned into a look even if unused, so its typos are reported.
   for (const StyleDesc& style : scene.styles) {
@@ -71,11 +88,12 @@ RenderScene::RenderScene(const SceneDesc& scene, const RenderSceneOptions& optio
 
   // One refined surface per distinct (mesh, level), subdivided once, in parallel.
   std::map<std::pair<const TriangleMesh*, int>, std::shared_ptr<const RefinedSurface>> surfaces;
-  for (const ObjectDesc& object : scene.objects) {
+  for (size_t i = 0; i < scene.objects.size(); ++i) {
+    const ObjectDesc& object = scene.objects[i];
     for (const auto& mesh : {object.mesh, object.rest_mesh}) {
       // Cached process-wide: the next frame of an animation reuses the subdivision.
-      if (mesh && !surfaces.count({mesh.get(), object.subdivision}))
-        surfaces[{mesh.get(), object.subdivision}] = refined_surface(mesh, object.subdivision, object.where);
+      if (mesh && !surfaces.count({mesh.get(), levels_[i]}))
+        surfaces[{mesh.get(), levels_[i]}] = refined_surface(mesh, levels_[i], object.where);
     }
   }
   std::vector<const RefinedSurface*> to_refine;
@@ -88,11 +106,12 @@ RenderScene::RenderScene(const SceneDesc& scene, const RenderSceneOptions& optio
   Vec3f lower = Vec3f::Constant(std::numeric_limits<float>::infinity()), upper = -lower;
   for (RenderObject& target : objects_) {
     const ObjectDesc& object = *target.prepared.desc;
-    const std::shared_ptr<const RefinedSurface>& traced = surfaces[{object.mesh.get(), object.subdivision}];
+    const int level = levels_[size_t(target.prepared.index)];
+    const std::shared_ptr<const RefinedSurface>& traced = surfaces[{object.mesh.get(), level}];
     target.prepared.render_mesh = traced->mesh();
     target.prepared.paint_surface = traced;
     if (object.rest_mesh) {
-      target.prepared.paint_surface = surfaces[{object.rest_mesh.get(), object.subdivision}];
+      target.prepared.paint_surface = surfaces[{object.rest_mesh.get(), level}];
       target.prepared.rest_render_mesh = target.prepared.paint_surface->mesh();
       LIMNER_CHECK(target.prepared.rest_render_mesh->triangles == target.prepared.render_mesh->triangles,
                    "object '" + object.name + "': its deformed mesh does not match its rest mesh");

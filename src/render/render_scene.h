@@ -25,10 +25,19 @@ struct RenderSceneOptions {
   // Non-empty: every object is rendered with this look (default parameters,
   // or those of a style of that look when the object's style has it).
   std::string look_override;
+  // The picture size each object's subdivision is chosen for, by
+  // render.dicing_rate (render/screen_dicing.h); 0: the scene's render size.
+  // A preview renders smaller pictures than the scene's and dices for them.
+  int dicing_width = 0, dicing_height = 0;
 };
 
 class RenderScene {
  public:
+  // The subdivision level each object of `scene` is traced and painted at:
+  // its own level, lowered by screen size (render.dicing_rate) for the
+  // picture size `options` dices for.
+  static std::vector<int> subdivision_levels(const SceneDesc& scene, const RenderSceneOptions& options = {});
+
   // Builds everything; throws BadInput for scene errors (unknown style, bad
   // look parameters) and RenderFailure for Embree failures.
   RenderScene(const SceneDesc& scene, const RenderSceneOptions& options = {});
@@ -36,6 +45,8 @@ class RenderScene {
   const SceneDesc& desc() const { return scene_; }
   const Camera& camera() const { return camera_; }
   const std::vector<RenderObject>& objects() const { return objects_; }
+  // Per object: the level it is subdivided at (subdivision_levels).
+  const std::vector<int>& levels() const { return levels_; }
   const EmbreeScene& embree() const { return *embree_; }
   // Distinct looks in use, in a fixed order (the order objects first use them).
   const std::vector<const Look*>& looks() const { return look_order_; }
@@ -48,6 +59,7 @@ class RenderScene {
   const SceneDesc& scene_;
   Camera camera_;
   std::vector<RenderObject> objects_;
+  std::vector<int> levels_;
   std::shared_ptr<EmbreeDevice> device_;
   std::unique_ptr<EmbreeScene> embree_;
   std::map<std::string, std::unique_ptr<Look>> looks_by_style_;

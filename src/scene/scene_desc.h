@@ -59,6 +59,10 @@ struct RenderSettings {
   // an edge of an object, a crease or a depth jump.
   bool adaptive = true;
   float adaptive_threshold = 0.02f;
+  // Subdivision by screen size (render/screen_dicing.h): an object is
+  // subdivided no further than where its edges come to about this many
+  // pixels, up to its `subdivision`; 0 takes every level as asked.
+  float dicing_rate = 1.0f;
 };
 
 enum class CameraType { Perspective, Orthographic };

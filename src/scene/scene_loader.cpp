@@ -156,6 +156,7 @@ void read_render_settings(const Parameters& root, RenderSettings& render) {
   render.filter_radius = p.get_float("filter_radius", render.filter == PixelFilter::Box ? 0.5f : 1.0f, 0.05f, 4.0f);
   render.adaptive = p.get_bool("adaptive", render.adaptive);
   render.adaptive_threshold = p.get_float("adaptive_threshold", render.adaptive_threshold, 0.0f, 1.0f);
+  render.dicing_rate = p.get_float("dicing_rate", render.dicing_rate, 0.0f, 1024.0f);
   p.finish();
 }
 

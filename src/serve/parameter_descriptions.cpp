@@ -55,6 +55,7 @@ std::vector<Row> scene_rows() {
       D("render.spp", "Samples per pixel: stratified, jittered, seeded by seed, pixel, sample and frame.").slider(1, 256, 1),
       D("render.adaptive", "Adaptive antialiasing: spp/16 samples everywhere first, all spp only where the image needs them (edges, creases, contrast)."),
       D("render.adaptive_threshold", "Adaptive antialiasing: the linear colour or alpha difference between neighbouring pixels above which a pixel gets every sample; 0 refines every pixel that differs at all.").slider(0, 0.2, 0.005),
+      D("render.dicing_rate", "Subdivision by screen size: an object is subdivided no further than where its triangle edges come to about this many pixels (up to its own subdivision level); 0 takes every level as asked.").slider(0, 8, 0.25).geometry(),
       D("render.seed", "Changes every sample position; the same seed gives the same bytes.").slider(0, 100, 1),
       D("render.paper", "The canvas every look paints on: a colour, or {color, grain, relief} (docs/watercolor.md § Paper)."),
       D("render.paper.color", "The paper's colour: the watercolor's paper, the painter's ground."),

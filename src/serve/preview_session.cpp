@@ -153,12 +153,39 @@ struct PreviewSession::Snapshot {
   std::string text;
   std::shared_ptr<JsonDocument> base;  // as parsed, before loading changed a copy of it
   std::unique_ptr<SceneDesc> scene;
+  std::vector<PreviewLevel> levels;
+  // Prepared for the first preview level: what the page is told, and its first image.
   std::unique_ptr<RenderScene> render_scene;
   uint32_t sample_frame = 0;
-  std::vector<PreviewLevel> levels;
   std::map<std::string, AovChannel> aovs;
   size_t layer_views = 0;
   OrderedJson description;  // what describe() returns, made once per generation
+
+  // Each preview level is subdivided for its own size (render.dicing_rate:
+  // a small image needs no more than it can show, so an edit of the geometry
+  // shows its first image after a preparation of that size), the last one
+  // for the scene's render size, as `limner render` subdivides it. Levels
+  // that come to the same subdivision share one scene.
+  RenderSceneOptions options_for(size_t level) const {
+    RenderSceneOptions options;
+    if (level + 1 < levels.size()) {
+      options.dicing_width = levels[level].width;
+      options.dicing_height = levels[level].height;
+    }
+    return options;
+  }
+  // Prepared on first use (one at a time per snapshot; other snapshots' renders go on meanwhile).
+  const RenderScene& scene_for(size_t level) const {
+    const RenderSceneOptions options = options_for(level);
+    const std::vector<int> subdivision = RenderScene::subdivision_levels(*scene, options);
+    if (subdivision == render_scene->levels()) return *render_scene;
+    const std::lock_guard<std::mutex> lock(scenes_mutex);
+    std::unique_ptr<RenderScene>& prepared = scenes[subdivision];
+    if (!prepared) prepared = std::make_unique<RenderScene>(*scene, options);
+    return *prepared;
+  }
+  mutable std::mutex scenes_mutex;
+  mutable std::map<std::vector<int>, std::unique_ptr<RenderScene>> scenes;  // besides render_scene
 };
 
 PreviewSession::PreviewSession(PreviewSource source, PreviewSessionOptions options)
@@ -196,7 +223,9 @@ std::shared_ptr<PreviewSession::Snapshot> PreviewSession::load_snapshot(const st
   const Animation animation = read_scene_animation(*snapshot->base);
   snapshot->scene = std::make_unique<SceneDesc>(
       load_scene_document(std::make_shared<JsonDocument>(*snapshot->base), {}, double(animation.first_frame)));
-  snapshot->render_scene = std::make_unique<RenderScene>(*snapshot->scene);
+  const RenderSettings& settings = snapshot->scene->render;
+  snapshot->levels = preview_levels(settings.width, settings.height, settings.spp, options_.max_preview_size);
+  snapshot->render_scene = std::make_unique<RenderScene>(*snapshot->scene, snapshot->options_for(0));
   snapshot->sample_frame = animation.sample_frame(animation.first_frame);
   return snapshot;
 }
@@ -206,8 +235,6 @@ std::shared_ptr<PreviewSession::Snapshot> PreviewSession::make_snapshot(const st
                                                                         uint64_t generation, bool printed) const {
   std::shared_ptr<Snapshot> snapshot = load_snapshot(text, label, printed);
   snapshot->generation = generation;
-  const RenderSettings& settings = snapshot->scene->render;
-  snapshot->levels = preview_levels(settings.width, settings.height, settings.spp, options_.max_preview_size);
 
   OrderedJson views = OrderedJson::array();
   views.push_back({{"id", "color"}, {"label", "Colour (the render)"}});
@@ -358,10 +385,12 @@ PreviewImage PreviewSession::render(uint64_t generation, int level, const std::s
   // The page asks for one image at a time, so a newer request means the
   // older one is no longer wanted (another view, another level): it stops too.
   const uint64_t request = ++requests_;
-  const std::lock_guard<std::mutex> render_lock(render_mutex_);
   auto superseded = [this, generation, request] {
     return stopped_.load() || generation_.load() != generation || requests_.load() != request;
   };
+  // Prepared outside the render lock: a newer edit's first image need not wait for it.
+  const RenderScene& render_scene = snapshot->scene_for(size_t(level));
+  const std::lock_guard<std::mutex> render_lock(render_mutex_);
   if (superseded()) throw StalePreview();
   const auto start = std::chrono::steady_clock::now();
   const PreviewLevel& size = snapshot->levels[size_t(level)];
@@ -373,7 +402,7 @@ PreviewImage PreviewSession::render(uint64_t generation, int level, const std::s
   options.cancelled = superseded;
   ImageBuffer image;
   try {
-    image = render_image(*snapshot->render_scene, options);
+    image = render_image(render_scene, options);
   } catch (const RenderCancelled&) {
     throw StalePreview();
   }

@@ -219,8 +219,9 @@ TEST_F(BadInputCampaign, SigintAndSigtermStopASequenceCleanly) {
 // subdivision level 4 (1.6 million triangles) prepared for the watercolor look
 // (curvature, direction field, streamlines, LIC textures, BVH): 70 s on this
 // two-core machine, about 0.8 GB. Behind it, a frame of hours (65536 spp).
+// (dicing_rate 0: the whole level 4, which a 64x48 image would not need.)
 const char* kSlowPreparation = R"({
-  "render": {"width": 64, "height": 48, "spp": 65536},
+  "render": {"width": 64, "height": 48, "spp": 65536, "dicing_rate": 0},
   "objects": [{"mesh": "builtin:teapot", "subdivision": 4, "style": "wash"}],
   "styles": {"wash": {"look": "watercolor"}}
 })";

@@ -16,9 +16,10 @@ namespace {
 
 using testing::scene_from_json;
 
+// dicing_rate 0: the level asked, though a 64x64 image would need less (the mesh's triangles are what is tested).
 std::string scene(const std::string& mesh, int subdivision, const std::string& method) {
   return R"({
-    "render": {"width": 64, "height": 64, "spp": 1, "filter": "box", "filter_radius": 0.05},
+    "render": {"width": 64, "height": 64, "spp": 1, "filter": "box", "filter_radius": 0.05, "dicing_rate": 0},
     "camera": {"type": "orthographic", "height": 3.2, "position": [3, 2.5, 4], "look_at": [0, 0, 0]},
     "lights": [{"type": "directional", "direction": [-1, -2, -1.5]}],
     "objects": [{"mesh": ")" + mesh + R"(", "subdivision": )" + std::to_string(subdivision) + R"(, "style": "wc"}],

@@ -403,10 +403,12 @@ TEST_F(PreviewServerTest, ASecondServerCannotTakeTheSamePort) {
 }
 
 TEST_F(PreviewServerTest, AnEditThatLoadsAfterANewerOneIsDropped) {
-  // A new subdivision level loads for a second or more; a paint edit sent
-  // just after it loads at once and takes effect first.
+  // A new subdivision level loads for a second or more (dicing_rate 0: even
+  // the smallest preview level takes it whole); a paint edit sent just after
+  // it loads at once and takes effect first.
   OrderedJson slow = document();
   slow["objects"][0]["subdivision"] = 3;
+  slow["render"]["dicing_rate"] = 0;
   OrderedJson quick = document();
   quick["styles"]["watercolor"]["layers"][0]["paint"] = "hansa_yellow";
   auto slow_answer = std::async(std::launch::async, [&] {
@@ -829,9 +831,14 @@ TEST(PreviewSession, PreparationIsReusedUnlessGeometryChanges) {
   const SurfaceCacheStats after_texture = surface_cache_stats();
   EXPECT_EQ(after_texture.surface_misses, first.surface_misses);
   EXPECT_GT(after_texture.textures_built, after_look.textures_built);
-  // Subdivision is geometry: the surface is prepared anew.
+  // Subdivision is geometry: the surface is prepared anew, for the first
+  // preview level as that small image needs it (render.dicing_rate: 24x18
+  // pixels show no more than level 1, prepared already), and at level 2 for
+  // the full level, the scene's own size, when it is asked for.
   scene["objects"][0]["subdivision"] = 2;
-  session.update(scene);
+  const OrderedJson described = session.update(scene);
+  EXPECT_EQ(surface_cache_stats().surface_misses, after_texture.surface_misses);
+  session.render(session.generation(), int(described["levels"].size()) - 1, "color");
   EXPECT_GT(surface_cache_stats().surface_misses, after_texture.surface_misses);
   fs::remove_all(folder);
 }

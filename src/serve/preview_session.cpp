@@ -161,16 +161,18 @@ struct PreviewSession::Snapshot {
   size_t layer_views = 0;
   OrderedJson description;  // what describe() returns, made once per generation
 
-  // Each preview level is subdivided for its own size (render.dicing_rate:
-  // a small image needs no more than it can show, so an edit of the geometry
-  // shows its first image after a preparation of that size), the last one
-  // for the scene's render size, as `limner render` subdivides it. Levels
-  // that come to the same subdivision share one scene.
+  // The first preview level is subdivided for its own size
+  // (render.dicing_rate: a small image needs no more than it can show, so an
+  // edit of the geometry shows its first image after a preparation of that
+  // size); the others for the scene's render size, as `limner render`
+  // subdivides it (preparing each level for its own size as well took twice
+  // as long to the full level in the serve bench: every level's preparation
+  // one after the other). Levels that come to the same subdivision share one scene.
   RenderSceneOptions options_for(size_t level) const {
     RenderSceneOptions options;
-    if (level + 1 < levels.size()) {
-      options.dicing_width = levels[level].width;
-      options.dicing_height = levels[level].height;
+    if (level == 0 && levels.size() > 1) {
+      options.dicing_width = levels[0].width;
+      options.dicing_height = levels[0].height;
     }
     return options;
   }

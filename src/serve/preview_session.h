@@ -4,7 +4,9 @@
 // every check (unknown keys, ranges) applies; view-independent preparation is
 // reused through the process-wide caches (subdivided meshes, watercolor
 // surfaces and LIC textures, brushes), which are keyed by content, so only an
-// edit of a geometry parameter prepares again.
+// edit of a geometry parameter prepares again. The first (smallest) preview
+// level is subdivided for its own size (render.dicing_rate), so such an edit
+// shows its first image soon; the others as `limner render` subdivides.
 #pragma once
 
 #include "core/json_document.h"

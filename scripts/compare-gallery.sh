@@ -6,11 +6,14 @@
 # ImageMagick's peak absolute error); both binaries must also agree on which
 # scenes fail to load.
 # Usage: scripts/compare-gallery.sh BEFORE_LIMNER AFTER_LIMNER [SIZE] [OUTDIR]
+# SIZE: WxH (default 160x90), or "scene" for each scene's own size.
 set -uo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 before="${1:?usage: compare-gallery.sh BEFORE_LIMNER AFTER_LIMNER [SIZE] [OUTDIR]}"
 after="${2:?usage: compare-gallery.sh BEFORE_LIMNER AFTER_LIMNER [SIZE] [OUTDIR]}"
 size="${3:-160x90}"
+size_option=(--size "$size")
+[ "$size" = scene ] && size_option=()
 out="${4:-$(mktemp -d)}"
 mkdir -p "$out/before" "$out/after"
 scenes=0 differ=0
@@ -18,9 +21,9 @@ for scene in "$root"/examples/*/*.json; do
   gallery="$(basename "$(dirname "$scene")")" name="$(basename "$scene" .json)"
   case "$gallery" in python|blender|serve) continue ;; esac  # not scenes for `limner render`, or interactive
   key="$gallery-$name"
-  "$before" render "$scene" --size "$size" -o "$out/before/$key.png" --progress none --quiet 2>"$out/before/$key.err"
+  "$before" render "$scene" "${size_option[@]}" -o "$out/before/$key.png" --progress none --quiet 2>"$out/before/$key.err"
   b=$?
-  "$after" render "$scene" --size "$size" -o "$out/after/$key.png" --progress none --quiet 2>"$out/after/$key.err"
+  "$after" render "$scene" "${size_option[@]}" -o "$out/after/$key.png" --progress none --quiet 2>"$out/after/$key.err"
   a=$?
   scenes=$((scenes + 1))
   if [ $a -ne $b ]; then

@@ -2,6 +2,7 @@
 #include "app/scene_arguments.h"
 
 #include "core/color.h"
+#include "render/render_scene.h"
 #include "scene/light_type_name.h"
 #include "scene/scene_loader.h"
 
@@ -98,6 +99,7 @@ int run_info(const SceneArguments& arguments) {
     out << "\n";
   }
   size_t total_triangles = 0;
+  const std::vector<int> levels = RenderScene::subdivision_levels(scene);  // by render.dicing_rate
   out << "objects: " << scene.objects.size() << "\n";
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const ObjectDesc& object = scene.objects[i];
@@ -108,6 +110,8 @@ int run_info(const SceneArguments& arguments) {
         << (object.mesh->has_uvs() ? ", uv" : "") << ", look " << (style ? style->look : std::string("phong"));
     if (style) out << " (style '" << style->name << "')";
     if (object.subdivision > 0) out << ", subdivision " << object.subdivision;
+    if (levels[i] != object.subdivision)
+      out << " (rendered at level " << levels[i] << ": the image shows no more, render.dicing_rate)";
     if (object.skin_joints > 0) out << ", skin of " << object.skin_joints << (object.skin_joints == 1 ? " joint" : " joints");
     if (object.morph_targets > 0)
       out << ", " << object.morph_targets << (object.morph_targets == 1 ? " morph target" : " morph targets");

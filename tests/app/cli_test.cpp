@@ -144,6 +144,15 @@ TEST_F(Cli, InfoListsTheScene) {
   EXPECT_NE(result.output.find("teapot"), std::string::npos) << result.output;
   EXPECT_NE(result.output.find("triangles"), std::string::npos) << result.output;
   EXPECT_NE(result.output.find("directional"), std::string::npos) << result.output;
+  // At its own 640x480 the demo is rendered at the level it asks for, so info says nothing more.
+  EXPECT_EQ(result.output.find("rendered at level"), std::string::npos) << result.output;
+}
+
+TEST_F(Cli, InfoSaysWhenTheImageSizeLowersTheSubdivision) {
+  // 64x48 pixels show the teapot's level-1 triangles at under a pixel (render/screen_dicing.h).
+  const CommandResult result = run_limner("info --set render.width=64 --set render.height=48");
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("subdivision 2 (rendered at level 1"), std::string::npos) << result.output;
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include "core/error.h"
 #include "core/stop_request.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cstdint>
 #include <cstring>
@@ -213,6 +214,134 @@ bool EmbreeScene::occluded(const Vec3f& origin, const Vec3f& direction, float t_
   ray.flags = 0;
   rtcOccluded1(top_, &context, &ray);
   return ray.tfar < 0.0f;
+}
+
+namespace {
+
+// Embree's packet types and calls by width.
+template <int N> struct Packet;
+template <> struct Packet<4> {
+  using RayHit = RTCRayHit4;
+  using Ray = RTCRay4;
+  static void intersect(const int* valid, RTCScene scene, RTCIntersectContext* context, RayHit* query) { rtcIntersect4(valid, scene, context, query); }
+  static void occluded(const int* valid, RTCScene scene, RTCIntersectContext* context, Ray* query) { rtcOccluded4(valid, scene, context, query); }
+};
+template <> struct Packet<8> {
+  using RayHit = RTCRayHit8;
+  using Ray = RTCRay8;
+  static void intersect(const int* valid, RTCScene scene, RTCIntersectContext* context, RayHit* query) { rtcIntersect8(valid, scene, context, query); }
+  static void occluded(const int* valid, RTCScene scene, RTCIntersectContext* context, Ray* query) { rtcOccluded8(valid, scene, context, query); }
+};
+template <> struct Packet<16> {
+  using RayHit = RTCRayHit16;
+  using Ray = RTCRay16;
+  static void intersect(const int* valid, RTCScene scene, RTCIntersectContext* context, RayHit* query) { rtcIntersect16(valid, scene, context, query); }
+  static void occluded(const int* valid, RTCScene scene, RTCIntersectContext* context, Ray* query) { rtcOccluded16(valid, scene, context, query); }
+};
+
+// Lane k of a packet's ray from `query`; lanes past the batch's end are switched off in `valid`.
+template <typename PacketRay>
+void set_lane(PacketRay& ray, int k, const RayQuery& query) {
+  ray.org_x[k] = query.origin.x();
+  ray.org_y[k] = query.origin.y();
+  ray.org_z[k] = query.origin.z();
+  ray.dir_x[k] = query.direction.x();
+  ray.dir_y[k] = query.direction.y();
+  ray.dir_z[k] = query.direction.z();
+  ray.tnear[k] = query.t_near;
+  ray.tfar[k] = query.t_far;
+  ray.time[k] = 0.0f;
+  ray.mask[k] = 0xffffffffu;
+  ray.id[k] = unsigned(k);
+  ray.flags[k] = 0;
+}
+
+// The packets are traced without RTC_INTERSECT_CONTEXT_FLAG_COHERENT: with
+// it, Debian's Embree 3.13.5 never returned from an rtcOccluded16 of the
+// painterly still life's shadow rays (once the demo had been rendered in the
+// same process).
+template <int N>
+void intersect_in_packets(RTCScene scene, std::span<const RayQuery> rays, std::span<RayHit> hits) {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  alignas(64) typename Packet<N>::RayHit query;
+  alignas(64) int valid[N];
+  for (size_t first = 0; first < rays.size(); first += N) {
+    const int lanes = int(std::min<size_t>(N, rays.size() - first));
+    for (int k = 0; k < N; ++k) {
+      valid[k] = k < lanes ? -1 : 0;
+      set_lane(query.ray, k, rays[first + size_t(std::min(k, lanes - 1))]);
+      query.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+      query.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+    }
+    Packet<N>::intersect(valid, scene, &context, &query);
+    for (int k = 0; k < lanes; ++k) {
+      RayHit& result = hits[first + size_t(k)];
+      result = RayHit{};
+      if (query.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
+      result.hit = true;
+      result.t = query.ray.tfar[k];
+      result.instance = query.hit.instID[0][k];
+      result.triangle = query.hit.primID[k];
+      result.barycentric = Vec2f(query.hit.u[k], query.hit.v[k]);
+    }
+  }
+}
+
+template <int N>
+void occluded_in_packets(RTCScene scene, std::span<const RayQuery> rays, std::span<uint8_t> occluded) {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  alignas(64) typename Packet<N>::Ray query;
+  alignas(64) int valid[N];
+  for (size_t first = 0; first < rays.size(); first += N) {
+    const int lanes = int(std::min<size_t>(N, rays.size() - first));
+    for (int k = 0; k < N; ++k) {
+      valid[k] = k < lanes ? -1 : 0;
+      set_lane(query, k, rays[first + size_t(std::min(k, lanes - 1))]);
+    }
+    Packet<N>::occluded(valid, scene, &context, &query);
+    for (int k = 0; k < lanes; ++k) occluded[first + size_t(k)] = query.tfar[k] < 0.0f ? 1 : 0;
+  }
+}
+
+void check_batch(size_t rays, size_t results, int width) {
+  if (results < rays) throw_render_error("a ray batch has fewer results than rays");
+  if (width != 1 && width != 4 && width != 8 && width != 16)
+    throw_render_error("ray packets are 1, 4, 8 or 16 wide, not " + std::to_string(width));
+}
+
+}  // namespace
+
+void EmbreeScene::intersect_packets(std::span<const RayQuery> rays, std::span<RayHit> hits, int width) const {
+  check_batch(rays.size(), hits.size(), width);
+  switch (width) {
+    case 4: intersect_in_packets<4>(top_, rays, hits); return;
+    case 8: intersect_in_packets<8>(top_, rays, hits); return;
+    case 16: intersect_in_packets<16>(top_, rays, hits); return;
+    default:
+      for (size_t i = 0; i < rays.size(); ++i) hits[i] = intersect(rays[i].origin, rays[i].direction, rays[i].t_near, rays[i].t_far);
+  }
+}
+
+void EmbreeScene::occluded_packets(std::span<const RayQuery> rays, std::span<uint8_t> occluded, int width) const {
+  check_batch(rays.size(), occluded.size(), width);
+  switch (width) {
+    case 4: occluded_in_packets<4>(top_, rays, occluded); return;
+    case 8: occluded_in_packets<8>(top_, rays, occluded); return;
+    case 16: occluded_in_packets<16>(top_, rays, occluded); return;
+    default:
+      for (size_t i = 0; i < rays.size(); ++i)
+        occluded[i] = this->occluded(rays[i].origin, rays[i].direction, rays[i].t_near, rays[i].t_far) ? 1 : 0;
+  }
+}
+
+int EmbreeScene::native_packet_width() const {
+  RTCDevice device = device_->get();
+  if (rtcGetDeviceProperty(device, RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED)) return 16;
+  if (rtcGetDeviceProperty(device, RTC_DEVICE_PROPERTY_NATIVE_RAY8_SUPPORTED)) return 8;
+  if (rtcGetDeviceProperty(device, RTC_DEVICE_PROPERTY_NATIVE_RAY4_SUPPORTED)) return 4;
+  return 1;
 }
 
 }  // namespace limner

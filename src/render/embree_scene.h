@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -78,6 +79,17 @@ struct RayHit {
   Vec2f barycentric = Vec2f::Zero();
 };
 
+// One ray of a batch (EmbreeScene::intersect_packets / occluded_packets).
+struct RayQuery {
+  Vec3f origin = Vec3f::Zero();
+  Vec3f direction = Vec3f::UnitZ();
+  float t_near = 0.0f;
+  float t_far = 0.0f;
+};
+
+// The ray packet widths Embree traces: 1 (one ray at a time) or 4, 8, 16.
+inline constexpr int kRayPacketWidths[] = {1, 4, 8, 16};
+
 class EmbreeScene {
  public:
   explicit EmbreeScene(std::shared_ptr<EmbreeDevice> device);
@@ -95,6 +107,18 @@ class EmbreeScene {
 
   RayHit intersect(const Vec3f& origin, const Vec3f& direction, float t_near, float t_far) const;
   bool occluded(const Vec3f& origin, const Vec3f& direction, float t_near, float t_far) const;
+
+  // The same queries for many rays, traced `width` at a time as one Embree
+  // packet (rtcIntersect4/8/16, rtcOccluded4/8/16; width 1: intersect() and
+  // occluded() per ray). Rays next to each other in `rays` should be
+  // coherent (neighbouring camera samples, or their shadow rays toward one
+  // light): a packet shares its BVH traversal. hits[i] / occluded[i] is what
+  // intersect() / occluded() gives for rays[i] (a test checks it bit for bit).
+  void intersect_packets(std::span<const RayQuery> rays, std::span<RayHit> hits, int width) const;
+  void occluded_packets(std::span<const RayQuery> rays, std::span<uint8_t> occluded, int width) const;
+  // The widest packet this CPU and Embree build trace natively (16 with
+  // AVX-512, 8 with AVX, else 4, else 1).
+  int native_packet_width() const;
 
  private:
   std::shared_ptr<EmbreeDevice> device_;

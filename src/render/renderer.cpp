@@ -7,6 +7,7 @@
 #include "render/frame_passes.h"
 #include "render/light_sampling.h"
 #include "render/pixel_sampler.h"
+#include "render/ray_batch.h"
 #include "render/scene_lines.h"
 #include "lines/stroke_raster.h"
 
@@ -279,9 +280,11 @@ struct RaySample {
 // for the first surface shaded (the renderer takes its AOVs from it);
 // `on_coverage(object_index, weight)` for every surface shaded, with the part
 // of the sample it covers (Cryptomatte's weights). Returns false when no
-// surface was shaded.
+// surface was shaded. With `batch`, the ray is its ray `batch_index`, whose
+// first hit (and, if the batch traced them, the lights there) it already has.
 template <typename FirstSurface, typename EverySurface>
-bool shade_along_ray(const RenderScene& scene, const Camera& camera, const Ray& ray, const RenderOptions& options,
+bool shade_along_ray(const RenderScene& scene, const Camera& camera, const Ray& ray, const RayBatch* batch,
+                     size_t batch_index, bool batch_lights, const RenderOptions& options,
                      const Rgb& paper, ShadingPoint& point, ShadeResult& result, std::vector<LightSample>& lights,
                      const std::vector<int>& aov_size_of_object, bool see_through_shadows, uint64_t& shadow_rays,
                      const std::vector<SilhouetteDistanceField>& silhouettes, RaySample& sample,
@@ -296,7 +299,9 @@ bool shade_along_ray(const RenderScene& scene, const Camera& camera, const Ray& 
   // the ray skips that object's next back face, where it leaves it.
   int inside_object = -1;
   for (int surface = 0; surface < kMaxSurfacesPerRay; ++surface) {
-    const RayHit hit = scene.embree().intersect(ray.origin, ray.direction, t_near, std::numeric_limits<float>::infinity());
+    const bool first = surface == 0 && batch;
+    const RayHit hit = first ? batch->hit(batch_index)
+                             : scene.embree().intersect(ray.origin, ray.direction, t_near, std::numeric_limits<float>::infinity());
     if (!hit.hit) break;
     t_near = hit.t * (1.0f + 1e-6f) + offset;
     const Vec3f Ng_facing = make_shading_point(scene, camera, ray, hit, options.frame, point);
@@ -308,7 +313,13 @@ bool shade_along_ray(const RenderScene& scene, const Camera& camera, const Ray& 
     point.silhouette_pixels = std::numeric_limits<float>::infinity();
     if (!silhouettes.empty() && !silhouettes[hit.instance].empty())
       if (const std::optional<Vec2f> film = camera.project(point.P)) point.silhouette_pixels = silhouettes[hit.instance].at(*film);
-    shadow_rays += sample_lights(scene, point.P, Ng_facing, lights, see_through_shadows);
+    if (first && batch_lights) {
+      const LightSample* traced = batch->lights(batch_index);
+      lights.assign(traced, traced + scene.desc().lights.size());
+      shadow_rays += uint64_t(batch->shadow_rays(batch_index));
+    } else {
+      shadow_rays += sample_lights(scene, point.P, Ng_facing, lights, see_through_shadows);
+    }
     const Look& look = *scene.objects()[hit.instance].look;
     result.aov.assign(aov_size_of_object[hit.instance], 0.0f);
     look.shade(point, lights, result);
@@ -327,16 +338,6 @@ bool shade_along_ray(const RenderScene& scene, const Camera& camera, const Ray& 
     if (transmittance < kNegligibleTransmittance) break;
   }
   return shaded_any;
-}
-
-// Just the geometric normal turned toward the viewer (the baseline needs no more).
-Vec3f geometric_normal_facing(const RenderScene& scene, const Ray& ray, const RayHit& hit) {
-  const RenderObject& object = scene.objects()[hit.instance];
-  const TriangleMesh& mesh = *object.prepared.render_mesh;
-  const Vec3i& triangle = mesh.triangles[hit.triangle];
-  const Vec3f& p0 = mesh.positions[triangle[0]];
-  const Vec3f Ng = (object.normal_to_world * (mesh.positions[triangle[1]] - p0).cross(mesh.positions[triangle[2]] - p0)).normalized();
-  return Ng.dot(ray.direction) < 0.0f ? Ng : Vec3f(-Ng);
 }
 
 // Where the surface point is in `other` (the same scene at another frame), on
@@ -415,6 +416,19 @@ void for_each_tile(const RenderSettings& settings, const RenderOptions& options,
   if (cancelled) throw RenderCancelled();
 }
 
+// Camera rays per batch: a few packets' worth, so a batch stays within a tile's
+// neighbouring pixels and its data in the cache.
+constexpr size_t kRaysPerBatch = 64;
+
+int ray_packet_width(const RenderScene& scene, const RenderOptions& options) {
+  if (options.ray_packet_width == 0) return scene.embree().native_packet_width();
+  for (int width : kRayPacketWidths)
+    if (options.ray_packet_width == width) return width;
+  throw_input_error(SourceLocation{"ray_packet_width"},
+                    "ray packets are 0 (the widest this CPU traces), 1, 4, 8 or 16 rays wide, got " +
+                        std::to_string(options.ray_packet_width));
+}
+
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -457,6 +471,15 @@ ImageBuffer render_image(const RenderScene& scene, const RenderOptions& options,
   // Painterly's broken edge measured from the silhouette lines needs them before shading.
   const std::vector<SilhouetteDistanceField> silhouettes = silhouette_distance_fields(scene, camera, options.threads);
 
+  // Camera rays one at a time, or in Embree packets (ray_batch.h: the same hits).
+  const int packet_width = ray_packet_width(scene, options);
+  // A batch's shadow rays are traced with it where shadows are opaque.
+  const bool batch_lights = !see_through_shadows;
+  auto camera_ray = [&](const PixelSampler& pixel_sampler, int x, int y, int s) {
+    const Vec2f offset = pixel_sampler.offset(x, y, s);
+    return camera.generate_ray(float(x) + 0.5f + offset.x(), float(y) + 0.5f + offset.y());
+  };
+
   // One pixel from `samples` samples of `pixel_sampler`, written to the film
   // (and what it saw to `probe`, for adaptive sampling's first pass).
   struct TileState {
@@ -467,8 +490,9 @@ ImageBuffer render_image(const RenderScene& scene, const RenderOptions& options,
     std::vector<CryptomatteRanking> rankings;
     uint64_t shadow_rays = 0, camera_rays = 0;
   };
+  // With `batch`, the pixel's samples are its rays from `first_ray` on, already traced to their first hits.
   auto render_pixel = [&](int x, int y, const PixelSampler& pixel_sampler, int samples, TileState& state,
-                          PixelProbe* probe) {
+                          PixelProbe* probe, const RayBatch* batch, size_t first_ray) {
     PixelAccumulator& pixel = state.pixel;
     std::vector<CryptomatteRanking>& rankings = state.rankings;
     pixel.sums.assign(channel_count, 0.0f);
@@ -477,12 +501,11 @@ ImageBuffer render_image(const RenderScene& scene, const RenderOptions& options,
     for (CryptomatteRanking& ranking : rankings) ranking.clear();
     int hitting_samples = 0;
     for (int s = 0; s < samples; ++s) {
-      const Vec2f offset = pixel_sampler.offset(x, y, s);
-      const Ray ray = camera.generate_ray(float(x) + 0.5f + offset.x(), float(y) + 0.5f + offset.y());
+      const Ray ray = batch ? batch->ray(first_ray + size_t(s)) : camera_ray(pixel_sampler, x, y, s);
       RaySample sample;
       bool sample_hit = false;
       const bool shaded = shade_along_ray(
-          scene, camera, ray, options, settings.paper, state.point, state.result, state.lights, aov_size_of_object,
+          scene, camera, ray, batch, first_ray + size_t(s), batch_lights, options, settings.paper, state.point, state.result, state.lights, aov_size_of_object,
           see_through_shadows, state.shadow_rays, silhouettes, sample,
           [&](const ShadingPoint& first, const ShadeResult& shaded_result, const Look& look, const RayHit& hit) {
             if (!sample_hit && probe) {
@@ -556,13 +579,44 @@ ImageBuffer render_image(const RenderScene& scene, const RenderOptions& options,
         [&](int x0, int y0, int x1, int y1, const auto& stopped) {
           TileState state;
           state.rankings.resize(layout.cryptomatte.size());
-          for (int y = y0; y < y1; ++y)
-            for (int x = x0; x < x1; ++x) {
-              if (stopped()) return;  // the film is dropped: render_image throws RenderCancelled
-              const size_t index = size_t(y) * settings.width + x;
-              if (!wanted.empty() && !wanted[index]) continue;
-              render_pixel(x, y, pixel_sampler, samples, state, probes ? &(*probes)[index] : nullptr);
-            }
+          auto is_wanted = [&](int x, int y) { return wanted.empty() || wanted[size_t(y) * settings.width + x]; };
+          auto pixel_probe = [&](int x, int y) { return probes ? &(*probes)[size_t(y) * settings.width + x] : nullptr; };
+          if (packet_width == 1) {
+            for (int y = y0; y < y1; ++y)
+              for (int x = x0; x < x1; ++x) {
+                if (stopped()) return;  // the film is dropped: render_image throws RenderCancelled
+                if (is_wanted(x, y)) render_pixel(x, y, pixel_sampler, samples, state, pixel_probe(x, y), nullptr, 0);
+              }
+          } else {
+            // Pixels in strips two rows high, column by column (2×N blocks), a
+            // batch's rays traced together; each pixel is the same whatever the order.
+            RayBatch batch;
+            std::vector<Eigen::Vector2i> batch_pixels;
+            auto flush = [&] {
+              batch.trace(scene, packet_width, batch_lights);
+              for (size_t k = 0; k < batch_pixels.size(); ++k) {
+                if (stopped()) return;
+                const Eigen::Vector2i& p = batch_pixels[k];
+                render_pixel(p.x(), p.y(), pixel_sampler, samples, state, pixel_probe(p.x(), p.y()), &batch,
+                             k * size_t(samples));
+              }
+              batch.clear();
+              batch_pixels.clear();
+            };
+            for (int y = y0; y < y1; y += 2)
+              for (int x = x0; x < x1; ++x)
+                for (int row = y; row < std::min(y + 2, y1); ++row) {
+                  if (!is_wanted(x, row)) continue;
+                  for (int s = 0; s < samples; ++s) batch.add(camera_ray(pixel_sampler, x, row, s));
+                  batch_pixels.push_back(Eigen::Vector2i(x, row));
+                  if (batch.size() >= kRaysPerBatch) {
+                    flush();
+                    if (stopped()) return;
+                  }
+                }
+            flush();
+            if (stopped()) return;
+          }
           camera_rays += state.camera_rays;
           shadow_rays += state.shadow_rays;
         },
@@ -614,21 +668,43 @@ uint64_t trace_visibility_only(const RenderScene& scene, const RenderOptions& op
   const PixelSampler sampler(settings.spp, settings.seed, options.frame, settings.filter, settings.filter_radius);
   std::atomic<uint64_t> hits{0}, shadow_rays{0};
   const bool see_through_shadows = has_see_through_materials(scene);
+  const int packet_width = ray_packet_width(scene, options);
   for_each_tile(settings, options, [&](int x0, int y0, int x1, int y1, const auto& /*stopped: a tile is quick*/) {
     std::vector<LightSample> lights;
     uint64_t tile_hits = 0, tile_shadow_rays = 0;
-    for (int y = y0; y < y1; ++y)
-      for (int x = x0; x < x1; ++x)
-        for (int s = 0; s < settings.spp; ++s) {
-          const Vec2f offset = sampler.offset(x, y, s);
-          const Ray ray = camera.generate_ray(float(x) + 0.5f + offset.x(), float(y) + 0.5f + offset.y());
-          const RayHit hit = scene.embree().intersect(ray.origin, ray.direction, 0.0f, std::numeric_limits<float>::infinity());
-          if (!hit.hit) continue;
-          ++tile_hits;
-          // The same point and normal as the renderer, so the shadow rays are identical.
-          const Vec3f P = ray.origin + hit.t * ray.direction;
-          tile_shadow_rays += sample_lights(scene, P, geometric_normal_facing(scene, ray, hit), lights, see_through_shadows);
-        }
+    auto camera_ray = [&](int x, int y, int s) {
+      const Vec2f offset = sampler.offset(x, y, s);
+      return camera.generate_ray(float(x) + 0.5f + offset.x(), float(y) + 0.5f + offset.y());
+    };
+    if (packet_width == 1 || see_through_shadows) {
+      for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x)
+          for (int s = 0; s < settings.spp; ++s) {
+            const Ray ray = camera_ray(x, y, s);
+            const RayHit hit = scene.embree().intersect(ray.origin, ray.direction, 0.0f, std::numeric_limits<float>::infinity());
+            if (!hit.hit) continue;
+            ++tile_hits;
+            // The same point and normal as the renderer, so the shadow rays are identical.
+            const Vec3f P = ray.origin + hit.t * ray.direction;
+            tile_shadow_rays += sample_lights(scene, P, geometric_normal_facing(scene, ray, hit), lights, see_through_shadows);
+          }
+    } else {
+      // The renderer's batches: strips two rows high, column by column.
+      RayBatch batch;
+      auto flush = [&] {
+        batch.trace(scene, packet_width, true);
+        for (size_t i = 0; i < batch.size(); ++i)
+          if (batch.hit(i).hit) ++tile_hits, tile_shadow_rays += uint64_t(batch.shadow_rays(i));
+        batch.clear();
+      };
+      for (int y = y0; y < y1; y += 2)
+        for (int x = x0; x < x1; ++x)
+          for (int row = y; row < std::min(y + 2, y1); ++row) {
+            for (int s = 0; s < settings.spp; ++s) batch.add(camera_ray(x, row, s));
+            if (batch.size() >= kRaysPerBatch) flush();
+          }
+      flush();
+    }
     hits += tile_hits;
     shadow_rays += tile_shadow_rays;
   });

@@ -41,6 +41,10 @@ struct RenderOptions {
   // by index, so they must be the same scene evaluated at other times.
   const RenderScene* previous_frame = nullptr;
   const RenderScene* next_frame = nullptr;
+  // Camera rays (and their opaque shadow rays) traced as Embree packets of
+  // this many rays: 0 the widest this CPU traces natively, 1 one ray at a
+  // time, or 4, 8, 16. The image is the same byte for byte whichever.
+  int ray_packet_width = 0;
 };
 
 // Thrown by render_image when RenderOptions::cancelled said so.

@@ -4,7 +4,8 @@
 // built-in meshes, five stroke layers, noise, outlines and bump) at
 // 1920×1080, 1 spp, rendered with its painterly styles and with every object
 // switched to phong (`--look phong`), both in this process, each the median
-// of several runs after a warm-up. Target: painterly ≤ 3× phong.
+// of several runs after a warm-up, with ray packets and with single rays.
+// Target: painterly ≤ 2× phong (issue 16).
 // Speed is measured here, never asserted in tests.
 #include "bench_timing.h"
 #include "render/renderer.h"
@@ -39,7 +40,14 @@ int bench_painterly_against_phong(int runs) {
               tbb::info::default_concurrency(), (unsigned long long)rays);
   std::printf("  phong:                     %8.1f ms\n", phong * 1e3);
   std::printf("  painterly:                 %8.1f ms\n", painterly * 1e3);
-  std::printf("  ratio painterly / phong:   %8.2f   (target <= 3)\n", painterly / phong);
+  std::printf("  ratio painterly / phong:   %8.2f   (target <= 2, issue 16)\n", painterly / phong);
+  // The same two renders with camera and shadow rays traced one at a time (before issue 16's packets).
+  options.ray_packet_width = 1;
+  const double phong_single = median_seconds(runs, [&] { render_image(phong_scene, options); });
+  const double painterly_single = median_seconds(runs, [&] { render_image(painterly_scene, options); });
+  std::printf("  single rays: phong %.1f ms, painterly %.1f ms, ratio %.2f (packets: %.2fx, %.2fx faster)\n",
+              phong_single * 1e3, painterly_single * 1e3, painterly_single / phong_single, phong_single / phong,
+              painterly_single / painterly);
   return 0;
 }
 

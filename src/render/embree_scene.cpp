@@ -1,6 +1,7 @@
 #include "render/embree_scene.h"
 
 #include "core/check.h"
+#include "core/check.h"
 #include "core/error.h"
 #include "core/stop_request.h"
 
@@ -306,9 +307,9 @@ void occluded_in_packets(RTCScene scene, std::span<const RayQuery> rays, std::sp
 }
 
 void check_batch(size_t rays, size_t results, int width) {
-  if (results < rays) throw_render_error("a ray batch has fewer results than rays");
-  if (width != 1 && width != 4 && width != 8 && width != 16)
-    throw_render_error("ray packets are 1, 4, 8 or 16 wide, not " + std::to_string(width));
+  LIMNER_CHECK(results >= rays, "a ray batch has fewer results than rays");
+  LIMNER_CHECK(width == 1 || width == 4 || width == 8 || width == 16,
+               "ray packets are 1, 4, 8 or 16 wide, not " + std::to_string(width));
 }
 
 }  // namespace

@@ -74,6 +74,8 @@ def blender_property(entry, paints):
     kind, default = entry["type"], entry.get("default")
     name = entry["key"].replace("_", " ").capitalize()
     text = entry.get("description", "")
+    if entry.get("units"):  # the declaration's units ("pixels", "fractions of the object's size"), in the tooltip
+        text += " [" + entry["units"] + "]"
     value = entry.get("value") if default is None else default
     if kind in ("number", "integer"):
         low, high = entry.get("min"), entry.get("max")

@@ -33,13 +33,5 @@ void record_parameter(const Parameters& owner, const std::string& key, const std
   recorder->record(std::move(parameter));
 }
 
-Json json_number(float value) {
-  if (!std::isfinite(value)) return nullptr;
-  std::array<char, 32> buffer{};
-  const auto written = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  double shortest = 0.0;
-  std::from_chars(buffer.data(), written.ptr, shortest);
-  return shortest;
-}
 
 }  // namespace limner

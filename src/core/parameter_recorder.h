@@ -8,6 +8,7 @@
 #pragma once
 
 #include "core/json_document.h"
+#include "core/parameter_table.h"  // json_number
 
 #include <optional>
 #include <string>
@@ -71,9 +72,5 @@ class ScopedParameterRecording {
 void record_parameter(const Parameters& owner, const std::string& key, const std::string& type, Json fallback,
                       std::optional<double> min = std::nullopt, std::optional<double> max = std::nullopt,
                       const std::vector<std::string>& choices = {});
-
-// A float as the JSON number it was written as (0.08f → 0.08, not
-// 0.0799999982…): the shortest decimal that reads back to the same float.
-Json json_number(float value);
 
 }  // namespace limner

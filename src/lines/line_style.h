@@ -5,11 +5,14 @@
 #pragma once
 
 #include "core/color.h"
+#include "core/parameter_table.h"
 #include "core/parameters.h"
 #include "lines/line_type.h"
 #include "pigment/paint.h"
 
 #include <array>
+#include <string>
+#include <vector>
 
 namespace limner {
 
@@ -86,5 +89,9 @@ struct LineStyle {
 // Reads a `lines` object (every key optional). `paints` resolves `paint`,
 // which only Kubelka–Munk compositing uses; without it `paint` is not a key.
 LineStyle read_line_style(const Parameters& params, LineCompositing compositing, const PaintLibrary* paints);
+
+// A style's `lines` keys at `scope` ("watercolor:lines"), declared once
+// (core/parameter_table.h); docs/lines.md § Reference lists them.
+std::vector<ParameterTable> line_parameter_tables(const std::string& scope);
 
 }  // namespace limner

@@ -20,6 +20,7 @@
 #pragma once
 
 #include "core/color.h"
+#include "core/parameter_table.h"
 #include "core/parameters.h"
 #include "material/texture_image.h"
 
@@ -27,6 +28,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace limner {
 
@@ -112,6 +114,13 @@ inline std::string media_control_aov(int layer, ControlledEffect effect) {
 
 // Reads an "effects" object's keys over `fallback` (absent keys keep its values).
 LayerEffects read_layer_effects(const Parameters& effects, const LayerEffects& fallback);
+
+// A watercolor style's effects when it gives none (granulation ½).
+LayerEffects style_layer_effects();
+
+// The effects' keys at `scope` ("watercolor:effects", or a layer's, whose
+// defaults are its style's) and those of its control, declared once.
+std::vector<ParameterTable> layer_effects_parameter_tables(const std::string& scope, bool per_layer);
 
 // Every effect off (the switch render.effects = false).
 LayerEffects no_layer_effects();

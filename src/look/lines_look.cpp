@@ -15,10 +15,24 @@ void LinesLook::shade(const ShadingPoint& point, std::span<const LightSample> li
   }
 }
 
+const ParameterTable& lines_look_parameter_table() {
+  using namespace parameter;
+  static const LinesLookParameters d;
+  static const ParameterTable table(
+      "lines:", {"docs/lines.md", "The `lines` look's own keys", ""},
+      {
+          color("fill", d.fill).describe("The colour the lines look paints its objects with, under the lines."),
+          real("fill_opacity", d.fill_opacity).range(0, 1).slider(0, 1, 0.01)
+              .describe("The fill's opacity; 0 leaves the objects bare paper."),
+      });
+  return table;
+}
+
 std::unique_ptr<Look> create_lines_look(const Parameters& params) {
+  const ParameterTable& keys = lines_look_parameter_table();
   LinesLookParameters parameters;
-  parameters.fill = params.get_color("fill", parameters.fill);
-  parameters.fill_opacity = params.get_float("fill_opacity", parameters.fill_opacity, 0.0f, 1.0f);
+  parameters.fill = read_color(params, keys["fill"]);
+  parameters.fill_opacity = read_float(params, keys["fill_opacity"]);
   return std::make_unique<LinesLook>(parameters);
 }
 

@@ -3,6 +3,7 @@
 // defaults when absent) are everything that shows (docs/lines.md).
 #pragma once
 
+#include "core/parameter_table.h"
 #include "look/look.h"
 
 namespace limner {
@@ -24,5 +25,8 @@ class LinesLook final : public Look {
 };
 
 std::unique_ptr<Look> create_lines_look(const Parameters& params);
+
+// The lines look's own keys (its `lines` are every look's line layer).
+const ParameterTable& lines_look_parameter_table();
 
 }  // namespace limner

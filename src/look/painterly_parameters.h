@@ -5,6 +5,7 @@
 
 #include "core/color.h"
 #include "core/error.h"
+#include "core/parameter_table.h"
 #include "core/parameters.h"
 #include "geometry/uv_projection.h"
 #include "look/layer_stack.h"
@@ -146,5 +147,8 @@ float scene_size(const SceneDesc* scene);
 
 // The depth cue's defaults in scene sizes: from the eye out to 4 scene sizes.
 inline constexpr float kDefaultDepthCueFar = 4.0f;
+
+// The painterly style's keys, declared once (core/parameter_table.h); docs/painterly.md § Reference lists them.
+std::vector<ParameterTable> painterly_parameter_tables();
 
 }  // namespace limner

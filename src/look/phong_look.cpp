@@ -4,16 +4,35 @@
 
 namespace limner {
 
+const ParameterTable& phong_parameter_table() {
+  using namespace parameter;
+  static const PhongParameters d;
+  static const ParameterTable table(
+      "phong:", {"docs/scene-format.md", "`phong`", ""},
+      {
+          color("diffuse_color", d.diffuse_color).describe("The diffuse colour, also lit by ambient lights."),
+          color("specular_color", d.specular_color).describe("The colour of the highlight."),
+          real("k_ambient", d.k_ambient).at_least(0).slider(0, 2, 0.01).describe("Scales ambient lights."),
+          real("k_diffuse", d.k_diffuse).at_least(0).slider(0, 2, 0.01).describe("Scales the diffuse term N·L."),
+          real("k_specular", d.k_specular).at_least(0).slider(0, 2, 0.01).describe("Scales the highlight (R·V)^shininess."),
+          real("shininess", d.shininess).range(0, 10000).slider(1, 200, 1)
+              .describe("The Phong exponent n: larger is a smaller, sharper highlight."),
+          boolean("two_sided", d.two_sided).describe("Shade back faces with the flipped normal (the inside of a cup)."),
+      });
+  return table;
+}
+
 PhongParameters read_phong_parameters(const Parameters& params) {
+  const ParameterTable& keys = phong_parameter_table();
   PhongParameters p;
   p.diffuse_from_material = !params.has("diffuse_color");
-  p.diffuse_color = params.get_color("diffuse_color", p.diffuse_color);
-  p.specular_color = params.get_color("specular_color", p.specular_color);
-  p.k_ambient = params.get_float("k_ambient", p.k_ambient, 0.0f);
-  p.k_diffuse = params.get_float("k_diffuse", p.k_diffuse, 0.0f);
-  p.k_specular = params.get_float("k_specular", p.k_specular, 0.0f);
-  p.shininess = params.get_float("shininess", p.shininess, 0.0f, 10000.0f);
-  p.two_sided = params.get_bool("two_sided", p.two_sided);
+  p.diffuse_color = read_color(params, keys["diffuse_color"]);
+  p.specular_color = read_color(params, keys["specular_color"]);
+  p.k_ambient = read_float(params, keys["k_ambient"]);
+  p.k_diffuse = read_float(params, keys["k_diffuse"]);
+  p.k_specular = read_float(params, keys["k_specular"]);
+  p.shininess = read_float(params, keys["shininess"]);
+  p.two_sided = read_bool(params, keys["two_sided"]);
   return p;
 }
 

@@ -2,6 +2,7 @@
 // reference the watercolor paper compares against (Lum & Ma 2001, Fig. 10).
 #pragma once
 
+#include "core/parameter_table.h"
 #include "look/look.h"
 
 namespace limner {
@@ -34,5 +35,8 @@ class PhongLook final : public Look {
  private:
   PhongParameters parameters_;
 };
+
+// The phong style's keys, declared once (core/parameter_table.h).
+const ParameterTable& phong_parameter_table();
 
 }  // namespace limner

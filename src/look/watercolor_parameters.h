@@ -25,6 +25,7 @@
 // other unknown key is an error with a "did you mean".
 #pragma once
 
+#include "core/parameter_table.h"
 #include "core/parameters.h"
 #include "geometry/direction_field.h"
 #include "look/layer_effects.h"
@@ -137,5 +138,10 @@ Json default_watercolor_layers_json();
 // keys are still read and checked.
 WatercolorParameters read_watercolor_parameters(const Parameters& params, const PaintLibrary& paints,
                                                 bool effects = true);
+
+// The watercolor style's keys, declared once (core/parameter_table.h): the
+// style, its layers, their textures, gains, edge softening and media
+// effects, and the orientation; docs/watercolor.md § Reference lists them.
+std::vector<ParameterTable> watercolor_parameter_tables();
 
 }  // namespace limner

@@ -1,6 +1,7 @@
 #include "scene/animation.h"
 
 #include "core/parameters.h"
+#include "scene/scene_parameters.h"
 
 #include <cmath>
 #include <sstream>
@@ -60,8 +61,9 @@ Animation read_animation(const std::shared_ptr<JsonDocument>& document) {
     animation.first_frame = int(first);
     animation.last_frame = int(last);
   }
-  animation.fps = block.get_number("fps", animation.fps, 1e-3, 1e4);
-  const std::string pattern = block.get_choice("sample_pattern", "fixed", {"fixed", "per_frame"});
+  const ParameterTable& keys = animation_parameter_table();
+  animation.fps = read_number(block, keys["fps"]);
+  const std::string pattern = read_choice(block, keys["sample_pattern"]);
   animation.sample_pattern = pattern == "per_frame" ? SamplePattern::PerFrame : SamplePattern::Fixed;
   block.accept("clip");
   if (block.has("clip")) {
@@ -88,7 +90,7 @@ Animation read_animation(const std::shared_ptr<JsonDocument>& document) {
       if (path == "animation" || path.rfind("animation.", 0) == 0)
         p.fail("path", "a track cannot animate the animation block itself");
       const Interpolation interpolation =
-          parse_interpolation(p.get_choice("interpolation", "linear", {"linear", "step", "smooth"}), p.location("interpolation"));
+          parse_interpolation(read_choice(p, animation_track_parameter_table()["interpolation"]), p.location("interpolation"));
       p.accept("keys");
       if (!p.has("keys")) p.fail("keys", "a track needs \"keys\": [[frame, value], ...]");
       const Json& keys = p.get_json("keys");

@@ -2,6 +2,7 @@
 
 #include "core/parameter_recorder.h"
 
+
 #include "core/file_confinement.h"
 #include "core/regular_file.h"
 #include "geometry/subdivision_budget.h"
@@ -9,6 +10,7 @@
 #include "scene/animation.h"
 #include "scene/builtin_meshes.h"
 #include "scene/importer.h"
+#include "scene/scene_parameters.h"
 #include "scene/style_assignment.h"
 
 #include <algorithm>
@@ -75,13 +77,14 @@ Mat4f read_transform(const Parameters& object) {
     return m;
   }
   const Parameters transform = object.child("transform");
-  const Vec3f translate = transform.get_vec3("translate", Vec3f::Zero());
-  const Vec3f rotate = transform.get_vec3("rotate", Vec3f::Zero());
+  const ParameterTable& keys = transform_parameter_table();
+  const Vec3f translate = read_vec3(transform, keys["translate"]);
+  const Vec3f rotate = read_vec3(transform, keys["rotate"]);
   Vec3f scale = Vec3f::Ones();
   transform.accept("scale");
   if (transform.has("scale")) {
     if (transform.get_json("scale").is_number())
-      scale = Vec3f::Constant(transform.get_float("scale", 1.0f));
+      scale = Vec3f::Constant(read_float(transform, keys["scale"]));
     else
       scale = transform.get_vec3("scale", scale);
     if ((scale.array() == 0.0f).any()) transform.fail("scale", "scale must not be zero on any axis");
@@ -100,27 +103,28 @@ void read_paper(const Parameters& render_params, RenderSettings& render) {
   const Json& render_object = render_params.object();
   const auto paper = render_object.find("paper");
   if (paper == render_object.end() || !paper->is_object()) {
-    render.paper = render_params.get_color("paper", render.paper);
+    render.paper = read_color(render_params, render_parameter_table()["paper"]);
     return;
   }
   const Parameters p = render_params.child("paper");
   PaperDesc& sheet = render.paper_sheet;
-  render.paper = p.get_color("color", render.paper);
+  render.paper = read_color(p, paper_parameter_table()["color"]);
   if (const std::optional<Parameters> grain = p.optional_child("grain")) {
+    const ParameterTable& keys = paper_grain_parameter_table();
     grain->accept("size_mm");
     if (grain->has("size_mm")) {
       // A size on the printed sheet: millimetres at the print resolution.
       if (grain->has("size")) grain->fail("size", "give the grain size in pixels (size) or in millimetres (size_mm), not both");
-      const float millimetres = grain->get_float("size_mm", 0.25f, 1e-3f, 1000.0f);
-      const float dpi = grain->get_float("dpi", 300.0f, 1.0f, 10000.0f);
+      const float millimetres = read_float(*grain, keys["size_mm"]);
+      const float dpi = read_float(*grain, keys["dpi"]);
       sheet.grain_size = millimetres / 25.4f * dpi;
     } else {
-      sheet.grain_size = grain->get_float("size", sheet.grain_size, 0.25f, 4096.0f);
+      sheet.grain_size = read_float(*grain, keys["size"]);
       grain->accept("dpi");
       if (grain->has("dpi")) grain->fail("dpi", "dpi applies to size_mm, the grain size on the printed sheet");
     }
-    sheet.grain_seed = uint32_t(grain->get_number("seed", sheet.grain_seed, 0.0, 4294967295.0));
-    sheet.grain_octaves = grain->get_int("octaves", sheet.grain_octaves, 1, 8);
+    sheet.grain_seed = uint32_t(read_number(*grain, keys["seed"]));
+    sheet.grain_octaves = read_int(*grain, keys["octaves"]);
     grain->accept("image");
     if (grain->has("image")) {
       const std::string image = grain->get_string("image", "");
@@ -129,9 +133,10 @@ void read_paper(const Parameters& render_params, RenderSettings& render) {
     grain->finish();
   }
   if (const std::optional<Parameters> relief = p.optional_child("relief")) {
-    sheet.relief = relief->get_float("strength", sheet.relief, 0.0f, 4.0f);
-    sheet.light_azimuth_degrees = relief->get_float("azimuth", sheet.light_azimuth_degrees, -360.0f, 360.0f);
-    sheet.light_elevation_degrees = relief->get_float("elevation", sheet.light_elevation_degrees, 1.0f, 90.0f);
+    const ParameterTable& keys = paper_relief_parameter_table();
+    sheet.relief = read_float(*relief, keys["strength"]);
+    sheet.light_azimuth_degrees = read_float(*relief, keys["azimuth"]);
+    sheet.light_elevation_degrees = read_float(*relief, keys["elevation"]);
     relief->finish();
   }
   p.finish();
@@ -140,37 +145,37 @@ void read_paper(const Parameters& render_params, RenderSettings& render) {
 void read_render_settings(const Parameters& root, RenderSettings& render) {
   if (!root.has("render")) return;
   const Parameters p = root.child("render");
-  render.width = p.get_int("width", render.width, 1, 16384);
-  render.height = p.get_int("height", render.height, 1, 16384);
-  render.spp = p.get_int("spp", render.spp, 1, 65536);
-  render.seed = uint64_t(p.get_int("seed", int(render.seed), 0));
+  const ParameterTable& keys = render_parameter_table();
+  render.width = read_int(p, keys["width"]);
+  render.height = read_int(p, keys["height"]);
+  render.spp = read_int(p, keys["spp"]);
+  render.seed = uint64_t(read_int(p, keys["seed"]));
   read_paper(p, render);
-  render.background = p.get_color("background", render.paper);
-  if (p.has("background_alpha"))
-    render.background_alpha = p.get_float("background_alpha", 1.0f, 0.0f, 1.0f);
-  else  // its default depends on the looks in use (scene_desc.h)
-    record_parameter(p, "background_alpha", "number", Json(), 0.0, 1.0);
-  render.effects = p.get_bool("effects", render.effects);
-  const std::string filter = p.get_choice("filter", "tent", {"tent", "box"});
+  render.background = read_color(p, keys["background"], render.paper);
+  p.accept("background_alpha");  // absent, its default depends on the looks in use (scene_desc.h)
+  if (p.has("background_alpha")) render.background_alpha = read_float(p, keys["background_alpha"], 1.0f);
+  render.effects = read_bool(p, keys["effects"]);
+  const std::string filter = read_choice(p, keys["filter"]);
   render.filter = filter == "box" ? PixelFilter::Box : PixelFilter::Tent;
-  render.filter_radius = p.get_float("filter_radius", render.filter == PixelFilter::Box ? 0.5f : 1.0f, 0.05f, 4.0f);
-  render.adaptive = p.get_bool("adaptive", render.adaptive);
-  render.adaptive_threshold = p.get_float("adaptive_threshold", render.adaptive_threshold, 0.0f, 1.0f);
-  render.dicing_rate = p.get_float("dicing_rate", render.dicing_rate, 0.0f, 1024.0f);
+  render.filter_radius = read_float(p, keys["filter_radius"], {{"filter", filter}});
+  render.adaptive = read_bool(p, keys["adaptive"]);
+  render.adaptive_threshold = read_float(p, keys["adaptive_threshold"]);
+  render.dicing_rate = read_float(p, keys["dicing_rate"]);
   p.finish();
 }
 
 CameraDesc read_camera(const Parameters& p) {
   CameraDesc camera;
   camera.where = p.location();
-  const std::string type = p.get_choice("type", "perspective", {"perspective", "orthographic"});
+  const ParameterTable& keys = camera_parameter_table();
+  const std::string type = read_choice(p, keys["type"]);
   camera.type = type == "orthographic" ? CameraType::Orthographic : CameraType::Perspective;
-  camera.fov_degrees = p.get_float("fov", camera.fov_degrees, 0.01f, 179.0f);
-  camera.ortho_height = p.get_float("height", camera.ortho_height, 1e-6f);
-  camera.position = p.get_vec3("position", camera.position);
-  camera.look_at = p.get_vec3("look_at", camera.look_at);
-  camera.up = p.get_vec3("up", camera.up);
-  camera.name = p.get_string("name", "");
+  camera.fov_degrees = read_float(p, keys["fov"]);
+  camera.ortho_height = read_float(p, keys["height"]);
+  camera.position = read_vec3(p, keys["position"]);
+  camera.look_at = read_vec3(p, keys["look_at"]);
+  camera.up = read_vec3(p, keys["up"]);
+  camera.name = read_string(p, keys["name"]);
   // In double: the difference of two floats near ±3.4e38 overflows a float.
   const Eigen::Vector3d forward = camera.look_at.cast<double>() - camera.position.cast<double>();
   if (forward.norm() < 1e-9) p.fail("look_at", "camera look_at must differ from its position");
@@ -183,25 +188,27 @@ CameraDesc read_camera(const Parameters& p) {
 LightDesc read_light(const Parameters& p) {
   LightDesc light;
   light.where = p.location();
-  const std::string type = p.get_choice("type", "directional", {"directional", "point", "spot", "ambient"});
+  const ParameterTable& keys = light_parameter_table();
+  const std::string type = read_choice(p, keys["type"]);
   light.type = type == "point" ? LightType::Point
                : type == "spot" ? LightType::Spot
                : type == "ambient" ? LightType::Ambient
                                    : LightType::Directional;
-  light.name = p.get_string("name", "");
-  light.color = p.get_color("color", light.color);
-  light.intensity = p.get_float("intensity", light.intensity, 0.0f);
-  light.cast_shadows = p.get_bool("shadows", light.cast_shadows);
+  light.name = read_string(p, keys["name"]);
+  light.color = read_color(p, keys["color"]);
+  light.intensity = read_float(p, keys["intensity"]);
+  light.cast_shadows = read_bool(p, keys["shadows"]);
   if (light.type == LightType::Directional || light.type == LightType::Spot) {
-    const Vec3f direction = p.get_vec3("direction", light.direction);
+    const Vec3f direction = read_vec3(p, keys["direction"]);
     if (direction.norm() < 1e-9f) p.fail("direction", "light direction must not be zero");
     light.direction = direction.normalized();
   }
-  if (light.type == LightType::Point || light.type == LightType::Spot) light.position = p.get_vec3("position", light.position);
+  if (light.type == LightType::Point || light.type == LightType::Spot) light.position = read_vec3(p, keys["position"]);
   if (light.type == LightType::Spot) {
-    light.outer_cone_degrees = p.get_float("outer_cone", light.outer_cone_degrees, 0.0f, 90.0f);
-    light.inner_cone_degrees = p.get_float("inner_cone", std::min(light.inner_cone_degrees, light.outer_cone_degrees), 0.0f,
-                                           light.outer_cone_degrees);
+    light.outer_cone_degrees = read_float(p, keys["outer_cone"]);
+    // Its range ends at outer_cone, not at the declared 90.
+    light.inner_cone_degrees = p.get_float("inner_cone", std::min(light.inner_cone_degrees, light.outer_cone_degrees),
+                                           float(keys["inner_cone"].min.value_or(0.0)), light.outer_cone_degrees);
   }
   p.finish();
   return light;
@@ -342,10 +349,11 @@ void read_objects(const Parameters& root, const JsonDocument& document, MeshFile
     const Parameters& p = objects[i];
     const std::string mesh = p.require_string("mesh");
     const SourceLocation mesh_where = p.location("mesh");
-    const std::string name = p.get_string("name", "");
+    const ParameterTable& keys = object_parameter_table();
+    const std::string name = read_string(p, keys["name"]);
     const Mat4f transform = read_transform(p);
-    const std::string style = p.get_string("style", "");
-    const int subdivision = p.get_int("subdivision", 0, 0, 6);
+    const std::string style = read_string(p, keys["style"]);
+    const int subdivision = read_int(p, keys["subdivision"]);
     p.finish();
     auto add = [&](const ObjectDesc& piece, const std::string& default_name, const Mat4f& local,
                    const std::string& source) {
@@ -401,8 +409,8 @@ std::vector<ImportEntry> read_import_entries(const Parameters& root) {
       const Parameters p(root.document(), pointer);
       entry.file = p.require_string("file");
       entry.where = p.location("file");
-      entry.style = p.get_string("style", "");
-      entry.subdivision = p.get_int("subdivision", 0, 0, 6);
+      entry.style = read_string(p, import_parameter_table()["style"]);
+      entry.subdivision = read_int(p, import_parameter_table()["subdivision"]);
       entry.transform = read_transform(p);
       p.finish();
     } else {

@@ -1,6 +1,8 @@
 // Style assignment by object name, material name and glob; see style_assignment.h.
 #include "scene/style_assignment.h"
 
+#include "scene/scene_parameters.h"
+
 #include <fnmatch.h>
 
 #include <algorithm>
@@ -83,9 +85,9 @@ void assign_styles(const Parameters& root, SceneDesc& scene, Mat4f (*read_transf
                                             "(material names or globs) to say which objects it is for");
       const std::vector<std::string> object_globs = entry.has("objects") ? read_globs(entry, "objects") : std::vector<std::string>{};
       const std::vector<std::string> material_globs = entry.has("material") ? read_globs(entry, "material") : std::vector<std::string>{};
-      const std::string style = entry.get_string("style", "");
+      const std::string style = read_string(entry, assign_parameter_table()["style"]);
       const bool has_subdivision = entry.has("subdivision");
-      const int subdivision = entry.get_int("subdivision", 0, 0, 6);
+      const int subdivision = read_int(entry, assign_parameter_table()["subdivision"]);
       const bool has_transform = entry.has("transform");
       const Mat4f transform = read_transform(entry);
       entry.finish();

@@ -2,10 +2,10 @@
 
 #include "core/parameter_recorder.h"
 #include "look/look.h"
+#include "look/parameter_tables.h"
 #include "look/watercolor_parameters.h"
 #include "scene/animation.h"
 #include "scene/scene_loader.h"
-#include "serve/parameter_descriptions.h"
 
 #include <algorithm>
 #include <cmath>
@@ -88,7 +88,7 @@ bool is_index(const std::string& token) {
   return !token.empty() && std::all_of(token.begin(), token.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
 
-// The description table's pattern for a key (serve/parameter_descriptions.h).
+// The declaration's pattern for a key (look/parameter_tables.h).
 std::string pattern_of(const JsonPointer& pointer, const std::map<std::string, std::string>& looks) {
   const std::vector<std::string> tokens = tokens_of(pointer);
   std::string pattern;
@@ -109,13 +109,18 @@ std::string pattern_of(const JsonPointer& pointer, const std::map<std::string, s
   return pattern;
 }
 
-const ParameterDescription* description_of(const ReadKey& key, const Reading& reading) {
-  return find_parameter_description(pattern_of(key.parameter.pointer, reading.looks));
+const ParameterSpec* description_of(const ReadKey& key, const Reading& reading) {
+  return find_parameter_spec(pattern_of(key.parameter.pointer, reading.looks));
 }
 
-// The type shown: the reader's, or the table's where the reader read raw JSON or only accepted the key.
-std::string type_of(const ReadKey& key, const ParameterDescription* description) {
-  if (description && !description->type.empty() && key.rank < 2) return description->type;
+// The type shown: the reader's, or the declaration's where the reader read raw JSON or only accepted the key.
+std::string type_of(const ReadKey& key, const ParameterSpec* description) {
+  if (description && key.rank < 2) {
+    const std::string& declared = description->type;
+    if (declared == "section" || declared == "array" || declared == "styles") return "array";  // not a value to edit
+    if (declared == "paints") return "object";
+    return declared;
+  }
   return key.parameter.type;
 }
 
@@ -166,7 +171,7 @@ double nice_step(double range) {
   return 10.0 * power;
 }
 
-void add_slider(Json& entry, const RecordedParameter& parameter, const ParameterDescription* description,
+void add_slider(Json& entry, const RecordedParameter& parameter, const ParameterSpec* description,
                 bool integer) {
   const double hard_min = parameter.min.value_or(-INFINITY), hard_max = parameter.max.value_or(INFINITY);
   const Json& fallback = entry["default"];
@@ -232,7 +237,7 @@ Json value_at(const Json& root, const JsonPointer& pointer) {
 // (an array of objects, a key only accepted).
 std::optional<Json> entry_for(const ReadKey& key, const Reading& reading, const Json& root) {
   const RecordedParameter& parameter = key.parameter;
-  const ParameterDescription* description = description_of(key, reading);
+  const ParameterSpec* description = description_of(key, reading);
   std::string type = type_of(key, description);
   if (type == "key" || type == "array") return std::nullopt;
   const Json value = value_at(root, parameter.pointer);
@@ -251,7 +256,10 @@ std::optional<Json> entry_for(const ReadKey& key, const Reading& reading, const 
   if (type == "choice" && choices.empty() && description) choices = description->choices;
 
   Json fallback = parameter.fallback;
-  if (fallback.is_null() && description && !description->fallback.empty()) fallback = Json::parse(description->fallback);
+  if (fallback.is_null() && description) fallback = description->fallback;
+  // A colour is declared linear, exactly; shown as the page's "#rrggbb".
+  if (type == "color" && fallback.is_array() && fallback.size() == 3)
+    fallback = format_hex_color(Rgb(fallback[0].get<float>(), fallback[1].get<float>(), fallback[2].get<float>()));
   // A required choice is read with a fallback that is none of the choices (a layer's kind): it has no default.
   if (type == "choice" &&
       (!fallback.is_string() || std::find(choices.begin(), choices.end(), fallback.get<std::string>()) == choices.end()))
@@ -264,12 +272,16 @@ std::optional<Json> entry_for(const ReadKey& key, const Reading& reading, const 
   entry["type"] = type;
   entry["default"] = fallback;
   entry["value"] = value;
-  if (parameter.min) entry["min"] = *parameter.min;
-  if (parameter.max) entry["max"] = *parameter.max;
-  if (type == "number" || type == "integer") add_slider(entry, parameter, description, type == "integer");
+  RecordedParameter limited = parameter;  // a key only accepted has the declaration's limits
+  if (!limited.min && description) limited.min = description->min;
+  if (!limited.max && description) limited.max = description->max;
+  if (limited.min) entry["min"] = *limited.min;
+  if (limited.max) entry["max"] = *limited.max;
+  if (type == "number" || type == "integer") add_slider(entry, limited, description, type == "integer");
   if (type == "choice") entry["choices"] = choices;
   entry["description"] = description ? description->description : std::string();
-  entry["geometry"] = description && description->geometry;
+  entry["geometry"] = description && description->prepares;
+  if (description && !description->units.empty()) entry["units"] = description->units;
   return entry;
 }
 

@@ -13,7 +13,7 @@
 // their keys, so they are added as {} to a scratch copy and the load is
 // recorded again, to a fixpoint; an addition that makes the load fail is left
 // out. Descriptions, slider ranges and geometry flags come from
-// serve/parameter_descriptions.h.
+// the parameter declarations (look/parameter_tables.h).
 //
 // Entry (one JSON object per editable value, in the order the readers read them):
 //   {"path": JSON pointer into the document, "group": the pointer of the object holding it,

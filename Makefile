@@ -63,6 +63,7 @@ fuzz-ci: build-sanitize
 bench: build
 	@for b in $(BUILD)/limner_bench_*; do echo "== $$b"; $$b || exit 1; done
 	@echo "== bench/python_module_bench.py"; PYTHONPATH=$(BUILD)/python /usr/bin/python3 bench/python_module_bench.py --limner $(BUILD)/limner
+	@echo "== bench/schema_bench.py"; /usr/bin/python3 bench/schema_bench.py $(BUILD)/python
 	@if command -v blender >/dev/null; then echo "== bench/blender_export_bench.py"; PYTHONPATH=$(BUILD)/python blender -b --factory-startup -noaudio --python-exit-code 1 --python bench/blender_export_bench.py 2>/dev/null | grep -A3 '^blender add-on'; fi
 
 gallery: build

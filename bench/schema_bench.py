@@ -5,9 +5,9 @@
 
 Each module folder is timed in a process of its own, the folders taking turns
 round after round, so that two builds (before and after a change) are compared
-in one run under the same load: the median over rounds of Scene.schema() on
-the demo, the painterly still life and the helmet with its styles, after one
-untimed call (the first loads the meshes).
+in one run under the same load: for the demo, the painterly still life and
+the helmet with its styles, the best of a few calls of Scene.schema() after
+one untimed one (the first loads the meshes), the median over the rounds.
 """
 import json
 import os

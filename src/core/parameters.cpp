@@ -1,7 +1,5 @@
 #include "core/parameters.h"
 
-#include "core/parameter_recorder.h"
-
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -60,35 +58,6 @@ std::string range_message(const std::string& name, const std::string& low, const
   return name + " must be " + bound + ", got " + describe(value);
 }
 
-// Tells an active ParameterRecorder (core/parameter_recorder.h) what a getter
-// reads; `fallback` makes the default's JSON and is only called when recording.
-template <typename MakeFallback>
-void note(const Parameters& self, const std::string& key, const char* type, MakeFallback&& fallback,
-          std::optional<double> min = std::nullopt, std::optional<double> max = std::nullopt,
-          const std::vector<std::string>* choices = nullptr) {
-  if (!ParameterRecorder::active()) return;
-  record_parameter(self, key, type, fallback(), min, max, choices ? *choices : std::vector<std::string>{});
-}
-
-Json no_fallback() { return nullptr; }
-
-Json vector_json(std::initializer_list<float> values) {
-  Json array = Json::array();
-  for (float value : values) array.push_back(json_number(value));
-  return array;
-}
-
-std::optional<double> int_limit(int limit) {
-  if (limit == std::numeric_limits<int>::min() || limit == std::numeric_limits<int>::max()) return std::nullopt;
-  return double(limit);
-}
-
-std::optional<double> float_limit(float limit) {
-  const Json number = json_number(limit);
-  if (number.is_null()) return std::nullopt;
-  return number.get<double>();
-}
-
 // A file cannot hold NaN or infinity (JSON has no such numbers), but a value
 // made by code can: an animation track interpolating between ±1e308 overflows.
 void check_finite(const Parameters& self, const std::string& key, double number) {
@@ -124,12 +93,10 @@ const Json* Parameters::find(const std::string& key) const {
 bool Parameters::has(const std::string& key) const { return object().contains(key); }
 
 void Parameters::accept(const std::string& key) const {
-  note(*this, key, "key", no_fallback);
   known_keys_.insert(key);
 }
 
 double Parameters::get_number(const std::string& key, double fallback, double min, double max) const {
-  note(*this, key, "number", [&] { return Json(fallback); }, min, max);
   const Json* value = find(key);
   if (!value) return fallback;
   if (!value->is_number()) fail(key, key + " must be a number, got " + describe(*value));
@@ -142,7 +109,6 @@ double Parameters::get_number(const std::string& key, double fallback, double mi
 }
 
 float Parameters::get_float(const std::string& key, float fallback, float min, float max) const {
-  note(*this, key, "number", [&] { return json_number(fallback); }, float_limit(min), float_limit(max));
   const Json* value = find(key);
   if (!value) return fallback;
   if (!value->is_number()) fail(key, key + " must be a number, got " + describe(*value));
@@ -160,7 +126,6 @@ float Parameters::get_float(const std::string& key, float fallback, float min, f
 }
 
 int Parameters::get_int(const std::string& key, int fallback, int min, int max) const {
-  note(*this, key, "integer", [&] { return Json(fallback); }, int_limit(min), int_limit(max));
   const Json* value = find(key);
   if (!value) return fallback;
   if (!value->is_number()) fail(key, key + " must be an integer, got " + describe(*value));
@@ -191,7 +156,6 @@ int Parameters::get_int(const std::string& key, int fallback, int min, int max) 
 }
 
 bool Parameters::get_bool(const std::string& key, bool fallback) const {
-  note(*this, key, "boolean", [&] { return Json(fallback); });
   const Json* value = find(key);
   if (!value) return fallback;
   if (!value->is_boolean()) fail(key, key + " must be true or false, got " + describe(*value));
@@ -199,7 +163,6 @@ bool Parameters::get_bool(const std::string& key, bool fallback) const {
 }
 
 std::string Parameters::get_string(const std::string& key, const std::string& fallback) const {
-  note(*this, key, "string", [&] { return Json(fallback); });
   const Json* value = find(key);
   if (!value) return fallback;
   if (!value->is_string()) fail(key, key + " must be a string, got " + describe(*value));
@@ -208,7 +171,6 @@ std::string Parameters::get_string(const std::string& key, const std::string& fa
 
 std::string Parameters::get_choice(const std::string& key, const std::string& fallback,
                                    const std::vector<std::string>& choices) const {
-  note(*this, key, "choice", [&] { return Json(fallback); }, std::nullopt, std::nullopt, &choices);
   const Json* value = find(key);
   if (!value) return fallback;
   std::string listed;
@@ -249,7 +211,6 @@ std::array<float, N> read_floats(const JsonDocument& document, const JsonPointer
 }  // namespace
 
 Vec3f Parameters::get_vec3(const std::string& key, const Vec3f& fallback) const {
-  note(*this, key, "vec3", [&] { return vector_json({fallback.x(), fallback.y(), fallback.z()}); });
   const Json* value = find(key);
   if (!value) return fallback;
   const auto numbers = read_floats<3>(*document_, pointer_ / key, key, *value, "an array of 3 numbers");
@@ -257,7 +218,6 @@ Vec3f Parameters::get_vec3(const std::string& key, const Vec3f& fallback) const 
 }
 
 Vec2f Parameters::get_vec2(const std::string& key, const Vec2f& fallback) const {
-  note(*this, key, "vec2", [&] { return vector_json({fallback.x(), fallback.y()}); });
   const Json* value = find(key);
   if (!value) return fallback;
   const auto numbers = read_floats<2>(*document_, pointer_ / key, key, *value, "an array of 2 numbers");
@@ -265,7 +225,6 @@ Vec2f Parameters::get_vec2(const std::string& key, const Vec2f& fallback) const 
 }
 
 Rgb Parameters::get_color(const std::string& key, const Rgb& fallback) const {
-  note(*this, key, "color", [&] { return Json(format_hex_color(fallback)); });
   const Json* value = find(key);
   if (!value) return fallback;
   const std::string forms = "\"#rrggbb\" (sRGB) or [r, g, b] (linear)";
@@ -285,7 +244,6 @@ Rgb Parameters::get_color(const std::string& key, const Rgb& fallback) const {
 }
 
 std::string Parameters::require_string(const std::string& key) const {
-  note(*this, key, "string", no_fallback);
   const Json* value = find(key);
   if (!value) throw_input_error(location(), "missing key '" + key + "' (a string)");
   if (!value->is_string()) fail(key, key + " must be a string, got " + describe(*value));
@@ -293,7 +251,6 @@ std::string Parameters::require_string(const std::string& key) const {
 }
 
 const Json& Parameters::get_json(const std::string& key) const {
-  note(*this, key, "json", no_fallback);
   const Json* value = find(key);
   if (!value) throw_input_error(location(), "missing key '" + key + "'");
   return *value;
@@ -307,13 +264,11 @@ Parameters Parameters::child(const std::string& key) const {
 }
 
 std::optional<Parameters> Parameters::optional_child(const std::string& key) const {
-  note(*this, key, "object", no_fallback);
   if (!find(key)) return std::nullopt;
   return child(key);
 }
 
 std::vector<Parameters> Parameters::child_array(const std::string& key) const {
-  note(*this, key, "array", no_fallback);
   const Json* value = find(key);
   if (!value) return {};
   if (!value->is_array()) fail(key, key + " must be an array of objects, got " + describe(*value));

@@ -2,8 +2,8 @@
 // ParameterDictionary and Mitsuba's Properties: every key a component reads is
 // recorded, and `finish()` reports the keys nobody read (typos) with a
 // "did you mean" suggestion. Values are checked for type and range with the
-// value's file location. While a ParameterRecorder is active on the thread
-// (core/parameter_recorder.h), every getter also reports what it read.
+// value's file location. What each key's default and range are is declared
+// once in its component's table (core/parameter_table.h).
 #pragma once
 
 #include "core/color.h"

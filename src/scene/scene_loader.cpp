@@ -1,7 +1,5 @@
 #include "scene/scene_loader.h"
 
-#include "core/parameter_recorder.h"
-
 
 #include "core/file_confinement.h"
 #include "core/regular_file.h"
@@ -487,10 +485,7 @@ Json default_lights_json(const CameraDesc& camera) {
 Json default_lights_json() { return default_lights_json(CameraDesc()); }
 
 std::vector<LightDesc> default_lights(const CameraDesc& camera) {
-  // Read from their JSON, so a scene that writes them out gets exactly these;
-  // not recorded, as they are no key of the scene being read.
-  ParameterRecorder not_the_scene;
-  const ScopedParameterRecording not_recorded(not_the_scene);
+  // Read from their JSON, so a scene that writes them out gets exactly these.
   const auto document =
       JsonDocument::from_json(Json::object({{"lights", default_lights_json(camera)}}), "default lights");
   std::vector<LightDesc> lights;

@@ -4,18 +4,15 @@
 // range, choices, a one-line description and whether changing it re-runs
 // view-independent preparation.
 //
-// The list is not kept by hand: the document is loaded as `limner render`
-// loads it (load_scene_document, then create_look for every style) with a
-// ParameterRecorder active (core/parameter_recorder.h), so it holds exactly
-// the keys the readers read, with the fallbacks and limits they use.
-// Optional nested objects that are absent (a layer's texture, gain_before,
-// edge_softening, orientation, depth_cue, uv, the camera, a transform …) hide
-// their keys, so they are added as {} to a scratch copy and the load is
-// recorded again, to a fixpoint; an addition that makes the load fail is left
-// out. Descriptions, slider ranges and geometry flags come from
-// the parameter declarations (look/parameter_tables.h).
+// The list is not kept by hand and the loader is not run to find it: the
+// document is walked with the parameter declarations (look/parameter_tables.h),
+// each object's table in declaration order, array elements and styles (by
+// their look) one by one, absent optional objects opened up with their keys
+// listed (value null); the keys of a kind other than the object's (a diffuse
+// layer's k_ambient) are left out. The document is loaded once, as
+// `limner render` loads it, only to refuse one that does not render.
 //
-// Entry (one JSON object per editable value, in the order the readers read them):
+// Entry (one JSON object per editable value, in the declarations' order):
 //   {"path": JSON pointer into the document, "group": the pointer of the object holding it,
 //    "key", "type": number | integer | boolean | choice | string | color | vec3 | vec2 |
 //                   paint | json | object,
@@ -38,11 +35,11 @@
 // An "object" entry stands for an optional nested object: "value" is the
 // object or null when absent; the keys inside it are listed either way.
 //
-// What it cannot list: the keys of an absent `lights` array (the default
-// lights are not in the document) and of the default look (objects without a
-// style); keys a reader reads only in another mode (a diffuse layer's
-// k_ambient, painterly base_paint without "compositing": "km") appear once
-// the document is in that mode.
+// "units" is there where the declaration gives units. What it cannot list:
+// the keys of an absent `lights` array (the default lights are not in the
+// document) and of the default look (objects without a style). A default the
+// reader derives from other values (a layer's texture seed, painterly's
+// diffuse_color) is null; the description says what it is.
 #pragma once
 
 #include "core/json_document.h"

@@ -1,11 +1,11 @@
-// The preview's parameter schema: every key the readers read is listed, with
-// the reader's own defaults and limits, a description and a usable slider;
-// absent optional objects are opened up; the default watercolor layers can
-// be made explicit without changing a pixel.
+// The preview's parameter schema, made from the parameter declarations: every
+// key of a document is listed, with the declared defaults and limits (which
+// the readers use), a description and a usable slider; absent optional
+// objects are opened up; the default watercolor layers can be made explicit
+// without changing a pixel.
 #include "support/test_paths.h"
 #include "serve/parameter_schema.h"
 
-#include "core/parameter_recorder.h"
 #include "look/look.h"
 #include "look/watercolor_parameters.h"
 #include "render/renderer.h"
@@ -226,18 +226,55 @@ TEST(ParameterSchema, AbsentOptionalObjectsAreOpenedUp) {
   EXPECT_TRUE((*projection)["geometry"].get<bool>());
 }
 
+// A default that depends on another key of the object follows it; one the
+// reader derives from other values is null, and the description says what it is.
 TEST(ParameterSchema, DefaultsFollowOtherValuesAsTheReaderDoes) {
   const Json schema = build_parameter_schema(demo_scene_document());
   const Json* background = entry_at(schema, "/render/background");
   ASSERT_NE(background, nullptr);
   EXPECT_EQ((*background)["type"], "color");
-  EXPECT_EQ((*background)["default"], "#f7f1e3");  // docs/scene-format.md: the paper
+  EXPECT_TRUE((*background)["default"].is_null());  // docs/scene-format.md: the paper
+  EXPECT_NE((*background)["description"].get<std::string>().find("paper"), std::string::npos);
   const Json* seed = entry_at(schema, "/styles/watercolor/layers/1/texture/seed");
   ASSERT_NE(seed, nullptr);
-  EXPECT_EQ((*seed)["default"], 1.0);  // docs/watercolor.md: the layer's index
+  EXPECT_TRUE((*seed)["default"].is_null());  // docs/watercolor.md: the layer's index
+  EXPECT_NE((*seed)["description"].get<std::string>().find("index"), std::string::npos);
   const Json* radius = entry_at(schema, "/render/filter_radius");
   ASSERT_NE(radius, nullptr);
-  EXPECT_EQ((*radius)["default"], 1.0);  // tent
+  EXPECT_EQ((*radius)["default"], 1.0);  // docs/scene-format.md: tent 1.0, box 0.5
+  auto box = demo_scene_document();
+  box->root()["render"]["filter"] = "box";
+  const Json boxed = build_parameter_schema(box);
+  ASSERT_NE(entry_at(boxed, "/render/filter_radius"), nullptr);
+  EXPECT_EQ((*entry_at(boxed, "/render/filter_radius"))["default"], 0.5);
+  // docs/watercolor.md: a brush layer's texture strength is 1, a wash's 0.5.
+  const Json brush = build_parameter_schema(
+      read_scene_document(testing::source_dir() / "examples/watercolor/fig06-brush-layer.json"));
+  bool brush_seen = false;
+  for (const Json& entry : brush) {
+    const std::string path = entry["path"];
+    if (path.size() < 18 || path.substr(path.size() - 17) != "/texture/strength") continue;
+    const JsonPointer layer = JsonPointer(path).parent_pointer().parent_pointer();
+    const Json* kind = entry_at(brush, layer.to_string() + "/kind");
+    ASSERT_NE(kind, nullptr) << path;
+    EXPECT_EQ(entry["default"], (*kind)["value"] == "brush" ? 1.0 : 0.5) << path;
+    brush_seen = brush_seen || (*kind)["value"] == "brush";
+  }
+  EXPECT_TRUE(brush_seen);
+}
+
+// Each entry carries the units its declaration gives.
+TEST(ParameterSchema, EntriesCarryTheirUnits) {
+  const Json schema = build_parameter_schema(demo_scene_document());
+  const Json* width = entry_at(schema, "/render/width");
+  ASSERT_NE(width, nullptr);
+  EXPECT_EQ((*width)["units"], "pixels");
+  const Json* length = entry_at(schema, "/styles/watercolor/layers/0/texture/length");
+  ASSERT_NE(length, nullptr);
+  EXPECT_EQ((*length)["units"], "fractions of the object's size");
+  const Json* spp = entry_at(schema, "/render/spp");
+  ASSERT_NE(spp, nullptr);
+  EXPECT_FALSE(spp->contains("units"));
 }
 
 TEST(ParameterSchema, ObjectPaintsAreOneEntry) {
@@ -390,7 +427,6 @@ TEST(ParameterSchema, TheDocumentIsNotChangedAndABadOneIsAnError) {
   EXPECT_EQ(document->root(), before);
   EXPECT_THROW(build_parameter_schema(document_of(R"({"objects": [{"mesh": "builtin:cube", "subdivison": 1}]})")),
                Error);
-  EXPECT_EQ(ParameterRecorder::active(), nullptr);
 }
 
 TEST(ParameterSchema, TheSameDocumentGivesTheSameSchema) {

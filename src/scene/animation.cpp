@@ -1,5 +1,6 @@
 #include "scene/animation.h"
 
+#include "core/check.h"
 #include "core/parameters.h"
 #include "scene/scene_parameters.h"
 
@@ -10,19 +11,20 @@ namespace limner {
 
 namespace {
 
-// The JSON pointer a dotted path reached in `root` (after apply_override
-// has checked and written it): numbers index arrays, anything else names a key.
+// The JSON pointer a dotted path reached in `root`, after apply_override has
+// checked and written it (so every part exists): numbers index arrays,
+// anything else names a key.
 JsonPointer pointer_of_path(const Json& root, const std::string& path) {
   JsonPointer pointer;
   const Json* node = &root;
-  std::stringstream stream(path);
-  std::string segment;
-  while (std::getline(stream, segment, '.')) {
+  for (const std::string& segment : split_dotted_path(path)) {
     if (node->is_array()) {
       const size_t index = std::stoul(segment);
+      LIMNER_CHECK(index < node->size(), "animation path '" + path + "' was not written");
       pointer = pointer / index;
       node = &(*node)[index];
     } else {
+      LIMNER_CHECK(node->is_object() && node->contains(segment), "animation path '" + path + "' was not written");
       pointer = pointer / segment;
       node = &(*node)[segment];
     }
@@ -89,6 +91,8 @@ Animation read_animation(const std::shared_ptr<JsonDocument>& document) {
       const std::string path = p.require_string("path");
       if (path == "animation" || path.rfind("animation.", 0) == 0)
         p.fail("path", "a track cannot animate the animation block itself");
+      if (path.find('=') != std::string::npos)
+        p.fail("path", "a track's path is a dotted key path such as objects.0.transform.rotate, without '='");
       const Interpolation interpolation =
           parse_interpolation(read_choice(p, animation_track_parameter_table()["interpolation"]), p.location("interpolation"));
       p.accept("keys");

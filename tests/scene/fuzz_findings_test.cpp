@@ -2,6 +2,7 @@
 // which the sanitizer build's FuzzReplay tests replay): each must stay a
 // located input error — exit 2 in the app — and nothing worse.
 #include "scene/importer.h"
+#include "scene/scene_loader.h"
 #include "support/test_paths.h"
 
 #include <gtest/gtest.h>
@@ -71,6 +72,25 @@ TEST(FuzzFindings, PlyFaceWithoutVerticesIsALocatedInputError) {
 TEST(FuzzFindings, PlyHeaderLineWithANulIsALocatedInputError) {
   expect_located_input_error(mesh_reproducer("assimp-ply-header-nul", "nul-header.ply"), 5,
                              {"nul-header.ply", "header is malformed"});
+}
+
+// An animation track whose path holds '=' ("objec=ts.0.transform.rotate"):
+// the override it made wrote key "objec", and marking where it wrote walked the
+// path again, into a key that was not there (nlohmann asserts). The path is
+// refused where it is read, and the override returns where it wrote.
+TEST(FuzzFindings, TrackPathWithAnEqualsSignIsALocatedInputError) {
+  std::ifstream in(testing::source_dir() / "fuzz/regressions/scene_loader/track-path-with-equals.json");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(text.empty());
+  try {
+    load_scene_document(JsonDocument::parse_text(text, "track.json"), {}, 1.0);
+    ADD_FAILURE() << "the scene loaded";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.kind(), ErrorKind::BadInput);
+    EXPECT_EQ(error.where().file, "track.json");
+    EXPECT_EQ(error.where().line, 18);
+    EXPECT_NE(error.message().find("without '='"), std::string::npos) << error.message();
+  }
 }
 
 }  // namespace

@@ -14,6 +14,8 @@ namespace {
 
 using namespace parameter;
 
+const char* edge_source_name(EdgeSource source) { return source == EdgeSource::Lines ? "lines" : "normal"; }
+
 ParameterDocs section_docs(const std::string& heading) { return {"docs/painterly.md", heading, ""}; }
 
 const ParameterTable& uv_table() {
@@ -49,7 +51,7 @@ const ParameterTable& underpainting_table() {
               .describe("The threshold varies by ± this many degrees."),
           real("noise_scale", d.noise_scale).at_least(1e-6).slider(0.01, 1, 0.01).in("fractions of the object's size")
               .describe("Feature size of the threshold's noise, in object sizes."),
-          choice("edge", "lines", {"normal", "lines"})
+          choice("edge", edge_source_name(d.edge), {"normal", "lines"})
               .describe("lines (default): bare beyond the angle only near the silhouette lines; normal: Pal's V·N model."),
           real("edge_width", d.edge_width).range(0, 1000).slider(0, 40, 0.5).in("pixels")
               .describe("edge lines: bare (beyond the angle) only within this many pixels of a silhouette line."),
@@ -73,7 +75,7 @@ const ParameterTable& outline_table() {
               .describe("Feature size of the outline's noise, in object sizes."),
           boolean("above_strokes", d.above_strokes)
               .describe("Paint the outline over the strokes instead of under them (blend only)."),
-          choice("source", "lines", {"normal", "lines"})
+          choice("source", edge_source_name(d.source), {"normal", "lines"})
               .describe("lines (default): the silhouette lines drawn as noisy strokes; normal: Pal's V·N band."),
           real("width", d.width).range(0, 1000).slider(0, 20, 0.1).in("pixels")
               .describe("source lines: the strokes' mean width in pixels."),
@@ -255,7 +257,7 @@ UvProjectionSpec read_uv(const Parameters& params) {
 }
 
 EdgeSource read_edge_source(const Parameters& params, const ParameterSpec& spec) {
-  return read_choice(params, spec) == "lines" ? EdgeSource::Lines : EdgeSource::Normal;
+  return read_choice(params, spec) == edge_source_name(EdgeSource::Lines) ? EdgeSource::Lines : EdgeSource::Normal;
 }
 
 UnderpaintingParameters read_underpainting(const Parameters& params, const Rgb& base_color) {

@@ -45,22 +45,6 @@ pkg_check_modules(MURMURHASH REQUIRED IMPORTED_TARGET libmurmurhash)
 # OpenColorIO for --output-colorspace with a config (io/output_colorspace.h).
 pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO)
 
-# One library per module would be the purist layout; one static library keeps
-# link lines short while folders keep the one-way module boundaries.
-file(GLOB_RECURSE LIMNER_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_SOURCE_DIR}/src/core/*.cpp
-  ${CMAKE_SOURCE_DIR}/src/scene/*.cpp
-  ${CMAKE_SOURCE_DIR}/src/geometry/*.cpp
-  ${CMAKE_SOURCE_DIR}/src/texture/*.cpp
-  ${CMAKE_SOURCE_DIR}/src/pigment/*.cpp
-  ${CMAKE_SOURCE_DIR}/src/material/*.cpp
-  ${CMAKE_SOURCE_DIR}/src/lines/*.cpp
-  ${CMAKE_SOURCE_DIR}/src/look/*.cpp
-  ${CMAKE_SOURCE_DIR}/src/media/*.cpp
-  ${CMAKE_SOURCE_DIR}/src/render/*.cpp
-  ${CMAKE_SOURCE_DIR}/src/io/*.cpp
-  ${CMAKE_SOURCE_DIR}/src/serve/*.cpp)
-
 # The preview page (src/serve/web) compiled into the binary.
 set(LIMNER_WEB_FILES
   "/=text/html=${CMAKE_SOURCE_DIR}/src/serve/web/index.html"
@@ -79,20 +63,27 @@ add_custom_command(OUTPUT ${LIMNER_WEB_ASSETS_CPP}
           -P ${CMAKE_SOURCE_DIR}/cmake/embed_files.cmake
   DEPENDS ${LIMNER_WEB_DEPENDS} ${CMAKE_SOURCE_DIR}/cmake/embed_files.cmake
   COMMENT "Embedding the preview page" VERBATIM)
-list(APPEND LIMNER_SOURCES ${LIMNER_WEB_ASSETS_CPP})
-add_library(limner_lib STATIC ${LIMNER_SOURCES})
-target_include_directories(limner_lib PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_compile_options(limner_lib PRIVATE -Wall -Wextra)
-limner_precompile_headers(limner_lib)
-# Position-independent, so the Python module (a shared object) links the same
-# library as the command line. Without semantic interposition the compiler
-# still inlines the library's own functions as it does for an executable.
-set_target_properties(limner_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_compile_options(limner_lib PRIVATE -fno-semantic-interposition)
-target_link_libraries(limner_lib PUBLIC
-  embree OpenSubdiv::osdCPU TinyGLTF::TinyGLTF assimp::assimp
-  OpenEXR::OpenEXR PNG::PNG JPEG::JPEG TIFF::TIFF
-  TBB::tbb Eigen3::Eigen nlohmann_json::nlohmann_json PkgConfig::HTTPLIB PkgConfig::MURMURHASH PkgConfig::OCIO Threads::Threads)
+
+# One library per module, right to left along README's layout line, each with
+# the modules and packages it uses (cmake/modules.cmake; the test
+# IncludeGraph.EachModuleLibraryDeclaresTheModulesItIncludes keeps MODULES true).
+include(cmake/modules.cmake)
+limner_module(core PACKAGES Eigen3::Eigen nlohmann_json::nlohmann_json)
+limner_module(io MODULES core PACKAGES OpenEXR::OpenEXR PNG::PNG JPEG::JPEG TIFF::TIFF PkgConfig::OCIO)
+limner_module(geometry MODULES core PACKAGES OpenSubdiv::osdCPU TBB::tbb)
+limner_module(texture MODULES geometry io core PACKAGES TBB::tbb)
+limner_module(pigment MODULES io core)
+limner_module(material MODULES pigment geometry io core)
+limner_module(scene MODULES material geometry core PACKAGES TinyGLTF::TinyGLTF assimp::assimp TBB::tbb)
+limner_module(lines MODULES texture pigment geometry io core PACKAGES TBB::tbb)
+limner_module(look MODULES lines scene material texture pigment geometry core PACKAGES TBB::tbb)
+limner_module(media MODULES look scene texture pigment io core PACKAGES TBB::tbb)
+limner_module(render MODULES media look lines scene material geometry io core
+              PACKAGES embree TBB::tbb PkgConfig::MURMURHASH)
+limner_module(serve MODULES render look scene pigment io core PACKAGES PkgConfig::HTTPLIB Threads::Threads
+              SOURCES ${LIMNER_WEB_ASSETS_CPP})
+add_library(limner_lib INTERFACE)
+target_link_libraries(limner_lib INTERFACE ${LIMNER_MODULES})
 
 file(GLOB LIMNER_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cpp)
 add_executable(limner ${LIMNER_APP_SOURCES})

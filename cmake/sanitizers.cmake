@@ -37,12 +37,14 @@ function(limner_precompile_headers target)
   endif()
 endfunction()
 
-# Called after limner_lib exists.
+# Called after the module libraries exist (LIMNER_MODULES).
 function(limner_add_fuzz_targets)
   if(NOT LIMNER_FUZZ)
     return()
   endif()
-  target_compile_options(limner_lib PRIVATE -fsanitize=fuzzer-no-link)
+  foreach(module ${LIMNER_MODULES})
+    target_compile_options(${module} PRIVATE -fsanitize=fuzzer-no-link)
+  endforeach()
   # One file each: no precompiled headers, which would cost as much as the file.
   add_library(limner_fuzz_support STATIC ${CMAKE_SOURCE_DIR}/fuzz/fuzz_support.cpp)
   target_compile_options(limner_fuzz_support PRIVATE -fsanitize=fuzzer-no-link -Wall -Wextra)

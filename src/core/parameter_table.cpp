@@ -1,5 +1,7 @@
 #include "core/parameter_table.h"
 
+#include "core/check.h"
+
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -201,8 +203,9 @@ float read_float(const Parameters& params, const ParameterSpec& spec, const Para
   return read_float(params, spec, declared_fallback(spec, context).get<float>());
 }
 
-float read_float(const Parameters& params, const ParameterSpec& spec, float fallback) {
-  return params.get_float(spec.key, fallback, float_limit(spec.min, -kInfinity), float_limit(spec.max, kInfinity));
+float read_float(const Parameters& params, const ParameterSpec& spec, float fallback, std::optional<float> max) {
+  return params.get_float(spec.key, fallback, float_limit(spec.min, -kInfinity),
+                          max ? *max : float_limit(spec.max, kInfinity));
 }
 
 int read_int(const Parameters& params, const ParameterSpec& spec, const ParameterContext& context) {
@@ -220,6 +223,11 @@ bool read_bool(const Parameters& params, const ParameterSpec& spec) {
 
 std::string read_string(const Parameters& params, const ParameterSpec& spec) {
   return params.get_string(spec.key, declared_fallback(spec, {}).get<std::string>());
+}
+
+std::string read_required_string(const Parameters& params, const ParameterSpec& spec) {
+  LIMNER_CHECK(spec.fallback.is_null() && spec.type == "string", "read_required_string reads a string declared without a default");
+  return params.require_string(spec.key);
 }
 
 std::string read_choice(const Parameters& params, const ParameterSpec& spec, const ParameterContext& context) {

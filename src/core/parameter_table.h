@@ -141,11 +141,14 @@ std::string parameter_pattern(const std::string& scope, const std::string& key);
 // without a default takes the reader's `fallback` (derived from other values).
 double read_number(const Parameters& params, const ParameterSpec& spec, const ParameterContext& context = {});
 float read_float(const Parameters& params, const ParameterSpec& spec, const ParameterContext& context = {});
-float read_float(const Parameters& params, const ParameterSpec& spec, float fallback);
+// `max` narrows the declared upper limit where it depends on another value (a spot's inner cone ends at its outer one).
+float read_float(const Parameters& params, const ParameterSpec& spec, float fallback, std::optional<float> max = std::nullopt);
 int read_int(const Parameters& params, const ParameterSpec& spec, const ParameterContext& context = {});
 int read_int(const Parameters& params, const ParameterSpec& spec, int fallback, std::optional<int> max = std::nullopt);
 bool read_bool(const Parameters& params, const ParameterSpec& spec);
 std::string read_string(const Parameters& params, const ParameterSpec& spec);
+// A string declared without a default (an object's mesh): its absence is an error at the object.
+std::string read_required_string(const Parameters& params, const ParameterSpec& spec);
 std::string read_choice(const Parameters& params, const ParameterSpec& spec, const ParameterContext& context = {});
 Rgb read_color(const Parameters& params, const ParameterSpec& spec);
 Rgb read_color(const Parameters& params, const ParameterSpec& spec, const Rgb& fallback);

@@ -14,7 +14,7 @@ namespace {
 EffectControl read_effect_control(const Parameters& p) {
   static const ParameterTable keys = layer_effects_parameter_tables("effects", false)[1];
   EffectControl control;
-  const std::string from = p.get_string("from", "");  // required: declared without a default
+  const std::string from = p.has("from") ? read_required_string(p, keys["from"]) : std::string();
   if (from.empty()) p.fail("from", "a control needs \"from\": \"vertex_colors\" or an image file");
   if (from == "vertex_colors")
     control.vertex_colors = true;

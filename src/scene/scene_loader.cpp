@@ -205,8 +205,8 @@ LightDesc read_light(const Parameters& p) {
   if (light.type == LightType::Spot) {
     light.outer_cone_degrees = read_float(p, keys["outer_cone"]);
     // Its range ends at outer_cone, not at the declared 90.
-    light.inner_cone_degrees = p.get_float("inner_cone", std::min(light.inner_cone_degrees, light.outer_cone_degrees),
-                                           float(keys["inner_cone"].min.value_or(0.0)), light.outer_cone_degrees);
+    light.inner_cone_degrees = read_float(p, keys["inner_cone"], std::min(light.inner_cone_degrees, light.outer_cone_degrees),
+                                          light.outer_cone_degrees);
   }
   p.finish();
   return light;
@@ -345,9 +345,9 @@ void read_objects(const Parameters& root, const JsonDocument& document, MeshFile
   const std::vector<Parameters> objects = root.child_array("objects");
   for (size_t i = 0; i < objects.size(); ++i) {
     const Parameters& p = objects[i];
-    const std::string mesh = p.require_string("mesh");
-    const SourceLocation mesh_where = p.location("mesh");
     const ParameterTable& keys = object_parameter_table();
+    const std::string mesh = read_required_string(p, keys["mesh"]);
+    const SourceLocation mesh_where = p.location("mesh");
     const std::string name = read_string(p, keys["name"]);
     const Mat4f transform = read_transform(p);
     const std::string style = read_string(p, keys["style"]);
@@ -405,7 +405,7 @@ std::vector<ImportEntry> read_import_entries(const Parameters& root) {
       entry.file = element.get<std::string>();
     } else if (element.is_object()) {
       const Parameters p(root.document(), pointer);
-      entry.file = p.require_string("file");
+      entry.file = read_required_string(p, import_parameter_table()["file"]);
       entry.where = p.location("file");
       entry.style = read_string(p, import_parameter_table()["style"]);
       entry.subdivision = read_int(p, import_parameter_table()["subdivision"]);

@@ -177,7 +177,7 @@ const ParameterTable& import_parameter_table() {
 
 const ParameterTable& assign_parameter_table() {
   static const ParameterTable table(
-      "assign[]", {},  // docs/scene-format.md § Styles for imported objects, in prose
+      "assign[]", {"docs/scene-format.md", "An `assign` entry", ""},
       {
           raw("objects", nullptr).describe("Object names or globs (Helmet*) this entry is for."),
           raw("material", nullptr).describe("Material names or globs this entry is for."),
@@ -208,7 +208,7 @@ const ParameterTable& animation_parameter_table() {
 
 const ParameterTable& animation_track_parameter_table() {
   static const ParameterTable table(
-      "animation.tracks[]", {},  // docs/animation.md § Keyframes describes a track in prose
+      "animation.tracks[]", {"docs/animation.md", "A track", ""},
       {
           derived(text("path", "")).describe("The --set path the track animates, e.g. objects.0.transform.rotate."),
           choice("interpolation", "linear", {"linear", "step", "smooth"}).describe("Between keys: linear, step or smooth."),

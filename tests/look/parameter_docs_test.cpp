@@ -85,7 +85,11 @@ TEST(ParameterDocs, EveryDeclaredKeyIsDocumentedAndEveryDocumentedKeyIsDeclared)
     const std::set<std::string> keys = documented_keys(docs.file, docs.heading);
     if (docs.prefix.empty()) sections.emplace(std::make_pair(docs.file, docs.heading), table.scope());
     for (const ParameterSpec& spec : table.specs()) {
-      if (is_container(spec)) continue;  // its keys are
+      // A container whose keys have a table is documented by that table; one
+      // whose contents are described in prose (a transform, the tracks) by its own row.
+      if (is_container(spec) &&
+          find_parameter_table(parameter_pattern(table.scope(), spec.key + (spec.type == "array" ? "[]" : ""))))
+        continue;
       EXPECT_TRUE(keys.count(docs.prefix + spec.key))
           << table.scope() << ": '" << docs.prefix + spec.key << "' is not in " << docs.file << " § " << docs.heading;
       ++checked;

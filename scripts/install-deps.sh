@@ -13,7 +13,7 @@ packages=(
   libopenexr-dev libpng-dev libjpeg62-turbo-dev libtiff-dev
   openimageio-tools  # oiiotool, for scripts/frame-strip.sh only: limner does not link OpenImageIO
   libtbb-dev libeigen3-dev nlohmann-json3-dev libcli11-dev
-  libgtest-dev libgmock-dev
+  libgtest-dev
   ffmpeg libcpp-httplib-dev libmurmurhash-dev libopencolorio-dev
   slurm-wlm munge
   chromium

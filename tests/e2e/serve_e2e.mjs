@@ -1,7 +1,8 @@
 // End to end: `limner serve` with the demo scene, driven in Debian's headless Chromium by
 // playwright-core. Opens the page, waits for the fully refined preview, checks the paint
 // picker, moves a slider and sees a new image, saves tuned.json and finds the value in it,
-// resets the value, orbits the camera with the mouse, and saves over the file keeping a backup.
+// resets the value, orbits the camera with the mouse, and saves over the file keeping a backup;
+// a colour derived from others (render.background) reads "auto".
 // Then, on a small scene of its own with a phong style: switches the look to watercolor and
 // a light's type, edits a layer of the new look, marks an animated key, and has an error
 // marked on the control it names.
@@ -279,6 +280,11 @@ async function main() {
   check(before.length > 100, 'the preview image is empty');
   log(`final preview level ${lastLevel} of generation ${generation0}: ${before.length} base64 bytes; ` +
     `status "${await page.textContent('#status')}"`);
+
+  // A colour derived from others (the background is the paper unless set) reads "auto", not "null".
+  const background = `.entry[data-entry="/render/background"] input.hex`;
+  check(await page.inputValue(background) === '' && await page.getAttribute(background, 'placeholder') === 'auto',
+    `render.background, absent, shows "${await page.inputValue(background)}" instead of an empty "auto" box`);
 
   // 2. The paint picker shows every paint as a swatch, the layer's paint highlighted.
   const picker = `.entry[data-entry="${PAINT}"]`;

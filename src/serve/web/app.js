@@ -474,7 +474,9 @@ function numberControl(entry) {
   return {
     element: element('span', { class: 'control number' }, slider, box),
     set(value) {
-      if (typeof value !== 'number') { box.value = ''; return; }
+      // A value derived from others (its default is described, not a number) reads "auto".
+      slider.classList.toggle('derived', typeof value !== 'number');
+      if (typeof value !== 'number') { box.value = ''; box.placeholder = 'auto'; return; }
       slider.value = String(value);
       box.value = String(value);
       box.classList.remove('bad');
@@ -526,7 +528,11 @@ function colorControl(entry) {
     set(value) {
       const hex = normaliseHex(value);
       if (hex) picker.value = hex;
-      text.value = typeof value === 'string' ? value : JSON.stringify(value);
+      // Absent with a derived default (the background is the paper's colour): "auto", no swatch.
+      const derived = value === null || value === undefined;
+      picker.classList.toggle('derived', derived);
+      text.placeholder = derived ? 'auto' : '';
+      text.value = derived ? '' : typeof value === 'string' ? value : JSON.stringify(value);
       text.classList.remove('bad');
     },
   };

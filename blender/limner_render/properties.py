@@ -77,6 +77,10 @@ def blender_property(entry, paints):
     if entry.get("units"):  # the declaration's units ("pixels", "fractions of the object's size"), in the tooltip
         text += " [" + entry["units"] + "]"
     value = entry.get("value") if default is None else default
+    if value is None and kind not in ("object", "string", "json"):
+        # Derived from other values until set (the background is the paper): the grey or 0 shown
+        # is a placeholder, and an untouched property is not written.
+        text += " Automatic until changed."
     if kind in ("number", "integer"):
         low, high = entry.get("min"), entry.get("max")
         numeric = value if isinstance(value, (int, float)) and not isinstance(value, bool) else 0

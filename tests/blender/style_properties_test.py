@@ -29,6 +29,11 @@ def main():
     import limner_render
     limner_render.register()
     set_up(bpy.context.scene)
+    # A colour derived from others until set (painterly's underpainting: 0.55 × the base colour)
+    # says so in its tooltip, since the grey it shows is only a placeholder.
+    painterly = type(bpy.data.materials["Material"].limner.painterly).bl_rna.properties
+    underpainting = painterly["underpainting__color"].description
+    assert "Automatic until changed" in underpainting, underpainting
     with tempfile.TemporaryDirectory() as folder:
         red = centre_hue(folder, "from_material.png")
         assert hue_distance(red, 0.0) < 0.05, f"from_material should paint the base colour's red, hue {red}"

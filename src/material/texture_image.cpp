@@ -2,6 +2,7 @@
 #include "material/texture_image.h"
 
 #include "core/color.h"
+#include "core/stop_request.h"
 #include "io/image_reader.h"
 
 
@@ -133,11 +134,13 @@ Vec4f TextureImage::sample(const Vec2f& uv_in, float width_uv, TextureWrap wrap_
 
 std::shared_ptr<const TextureImage> decode_texture_image(std::span<const unsigned char> bytes, const std::string& source,
                                                          const SourceLocation& where) {
+  throw_if_stop_requested();  // a model's textures can take seconds to decode
   if (bytes.empty()) throw_input_error(where, "cannot decode texture '" + source + "': it is empty");
   return texture_from(decode_image(bytes, "texture '" + source + "'", where), source, where);
 }
 
 std::shared_ptr<const TextureImage> read_texture_image(const std::filesystem::path& file, const SourceLocation& where) {
+  throw_if_stop_requested();
   return texture_from(read_image_file(file, where, "texture"), file.string(), where);
 }
 

@@ -17,6 +17,7 @@
 #include "core/file_confinement.h"
 #include "core/json_nesting.h"
 #include "core/regular_file.h"
+#include "core/stop_request.h"
 #include "scene/gltf_materials.h"
 
 #include <tiny_gltf.h>
@@ -195,6 +196,7 @@ class GltfReader {
   }
 
   void visit(int node_index, const Mat4d& parent_to_world) {
+    throw_if_stop_requested();  // Ctrl+C during a large import (core/stop_request.h)
     if (node_index < 0 || node_index >= int(model_.nodes.size()))
       fail("node " + std::to_string(node_index) + " does not exist");
     if (on_path_[node_index]) fail("node " + std::to_string(node_index) + " is its own ancestor");
@@ -226,6 +228,7 @@ class GltfReader {
     const std::string base_name =
         !node.name.empty() ? node.name : (!mesh.name.empty() ? mesh.name : "mesh " + std::to_string(node.mesh));
     for (size_t p = 0; p < mesh.primitives.size(); ++p) {
+      throw_if_stop_requested();
       std::shared_ptr<const TriangleMesh> triangles = primitive_mesh(node.mesh, int(p));
       if (!triangles) {
         warn("point and line primitives", "mesh '" + mesh_name + "' has point or line primitives, which limner does not draw");

@@ -12,11 +12,13 @@
 
 #include "core/color.h"
 #include "core/file_confinement.h"
+#include "core/stop_request.h"
 #include "scene/assimp_materials.h"
 #include "scene/ply_header.h"
 
 #include <assimp/DefaultIOSystem.h>
 #include <assimp/Importer.hpp>
+#include <assimp/ProgressHandler.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -62,6 +64,7 @@ class MeshFileReader {
 
   ImportedScene read() {
     if (scene_.mRootNode) visit(*scene_.mRootNode, Mat4d::Identity());
+    throw_if_stop_requested();
     if (result_.objects.empty()) fail("the file has no triangles");
     if (scene_.mNumCameras > 0) warn("cameras", "its cameras are not used (limner reads cameras from glTF files and scenes)");
     if (scene_.mNumLights > 0) warn("lights", "its lights are not used (limner reads lights from glTF files and scenes)");
@@ -96,6 +99,7 @@ class MeshFileReader {
   }
 
   void visit(const aiNode& node, const Mat4d& parent_to_world) {
+    throw_if_stop_requested();
     const Mat4d node_to_world = parent_to_world * to_eigen(node.mTransformation);
     for (unsigned i = 0; i < node.mNumMeshes; ++i) {
       const unsigned mesh_index = node.mMeshes[i];
@@ -179,6 +183,13 @@ class MeshFileReader {
   AssimpMaterials materials_;
 };
 
+// Assimp asks it now and then while it reads and post-processes: false makes
+// ReadFile give up, so Ctrl+C stops a large import (core/stop_request.h).
+class StopRequestProgress : public Assimp::ProgressHandler {
+ public:
+  bool Update(float) override { return !stop_requested(); }
+};
+
 // Assimp opens side files itself (an OBJ's .mtl, a glTF's buffers); under a
 // file confinement (the preview server) each must lie inside the scene's folder.
 class ConfinedIOSystem : public Assimp::DefaultIOSystem {
@@ -256,8 +267,10 @@ ImportedScene import_mesh_file(const std::filesystem::path& file, const SourceLo
   // and no aiProcess_FlipUVs: texture coordinates stay as the file stores them.
   Assimp::Importer importer;
   if (!confined_folder().empty()) importer.SetIOHandler(new ConfinedIOSystem(confined_folder()));
+  importer.SetProgressHandler(new StopRequestProgress());  // owned by the importer, as the IO handler is
   const aiScene* scene = importer.ReadFile(label, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                                                       aiProcess_GenSmoothNormals | aiProcess_SortByPType);
+  throw_if_stop_requested();  // Assimp gave up because of it, or it came as the file ended
   if (!scene) {
     std::string message = importer.GetErrorString();
     if (message.empty()) message = "Assimp could not read it";

@@ -21,7 +21,6 @@
 #include "bench_timing.h"
 #include "geometry/curvature.h"
 #include "geometry/direction_field.h"
-#include "geometry/triangle_edges.h"
 #include "look/object_size.h"
 #include "look/surface_preparation.h"
 #include "look/watercolor_look.h"
@@ -72,19 +71,25 @@ void print_preparation_steps(const TriangleMesh& control, int level, const Water
   const double streamlines = seconds([&] {
     for (const LicTextureKey& key : keys) surface->streamlines(key.follow);
   });
-  const double textures = seconds([&] { surface->lic_textures(keys); });
-  // What Fast LIC's exact fallback on coarse triangles adds to preparation.
-  const double coarse = seconds([&] { longest_edges(surface->mesh()); });
+  std::vector<std::shared_ptr<const LicTexture>> built;
+  const double textures = seconds([&] { built = surface->lic_textures(keys); });
+  // What the coarse triangles' patches add to preparation: their layout (they
+  // are filled as the render meets them), which lic_textures made above.
+  const double coarse = seconds([&] {
+    for (size_t k = 0; k < keys.size(); ++k)
+      LicPatches(surface->streamlines(keys[k].follow), lic_source_field(keys[k]), keys[k].lic,
+                 kLicPatchSpacing * keys[k].noise.noise_scale, built[k]->vertex_values());
+  });
   std::printf("    subdivision + limit curvature: %8.1f ms\n", subdivision * 1e3);
   std::printf("    adjacency:                     %8.1f ms\n", adjacency_time * 1e3);
   std::printf("    orientation + smoothing:       %8.1f ms\n", orientation * 1e3);
   std::printf("    streamlines:                   %8.1f ms\n", streamlines * 1e3);
   std::printf("    Fast LIC, %zu layer textures:   %8.1f ms\n", keys.size(), textures * 1e3);
-  std::printf("    coarse-triangle edges:         %8.1f ms   (Fast LIC's exact fallback)\n", coarse * 1e3);
-  // Issue 11: the adaptive LIC (the exact fallback on coarse triangles) adds
-  // only that per-triangle pass to the preparation (no switch turns it off),
-  // so today's preparation against the same without it, in this run:
-  const double lic_steps = streamlines + textures;
+  std::printf("    coarse-triangle patches:       %8.1f ms   (their layout, of the Fast LIC step)\n", coarse * 1e3);
+  // Issue 11: the adaptive LIC (patches on coarse triangles) adds only that
+  // per-triangle pass to the preparation (no switch turns it off), so today's
+  // preparation against the same without it, in this run:
+  const double lic_steps = streamlines + textures - coarse;
   std::printf("  adaptive LIC: the look's LIC steps with the pass / without it %.3f, the whole RenderScene %.3f"
               " (target <= 1.5)\n",
               (lic_steps + coarse) / lic_steps, whole / (whole - coarse));

@@ -89,7 +89,10 @@ std::vector<std::shared_ptr<const LicTexture>> PreparedSurface::lic_textures(std
     std::vector<ScalarField3D> fields;
     for (const LicTextureKey& key : batch) fields.push_back(lic_source_field(key, where));
     std::vector<LicTexture> built;
-    tbb::this_task_arena::isolate([&] { built = LicTexture::build(streamlines(first.follow), fields, first.lic); });
+    const SurfaceStreamlines& along = streamlines(first.follow);
+    tbb::this_task_arena::isolate([&] { built = LicTexture::build(along, fields, first.lic); });
+    for (size_t i = 0; i < batch.size(); ++i)
+      built[i].add_patches(along, fields[i], first.lic, kLicPatchSpacing * batch[i].noise.noise_scale);
     for (size_t i = 0; i < batch.size(); ++i)
       textures_.emplace(batch[i], std::make_shared<const LicTexture>(std::move(built[i])));
     textures_built_total += batch.size();

@@ -67,6 +67,12 @@ struct LicTextureKey {
 // The field LIC convolves for `key`: gain/bias(noise(p)), in [0, 1].
 ScalarField3D lic_source_field(const LicTextureKey& key, const SourceLocation& where = {});
 
+// How far apart a LIC texture's values may be, in noise scales: a triangle
+// with a longer edge gets a patch of texels (texture/lic_patches.h) this far
+// apart, so the mesh never shows through: a 12-triangle cube, a CAD part's
+// long thin triangles and a fine scan give the same wash.
+inline constexpr float kLicPatchSpacing = 0.5f;
+
 class PreparedSurface {
  public:
   // Orients the direction field of `refined` (its curvature made now if it
@@ -94,6 +100,8 @@ class PreparedSurface {
 
   // Fast LIC textures for `keys` (in that order), built on first use: keys
   // that share a direction and LIC parameters are built in one tracing pass.
+  // Triangles with an edge longer than kLicPatchSpacing × the key's noise
+  // scale get patches (texture/lic_patches.h), filled as the render meets them.
   std::vector<std::shared_ptr<const LicTexture>> lic_textures(std::span<const LicTextureKey> keys,
                                                               const SourceLocation& where = {}) const;
 

@@ -7,7 +7,6 @@
 
 #include "core/check.h"
 
-#include "geometry/triangle_edges.h"
 #include "look/object_size.h"
 #include "look/watercolor_lighting.h"
 #include "texture/perlin_noise.h"
@@ -95,7 +94,6 @@ void WatercolorLook::prepare(const PreparedObject& object) {
   state->textures.resize(count);
   state->exact_fields.resize(count);
   state->keys.resize(count);
-  state->coarse_edge.assign(count, std::numeric_limits<float>::infinity());
   std::vector<LicTextureKey> fast_keys;
   std::vector<size_t> fast_layers;
   for (size_t i = 0; i < count; ++i) {
@@ -103,13 +101,12 @@ void WatercolorLook::prepare(const PreparedObject& object) {
     if (!texture.enabled()) continue;
     const LicTextureKey key = texture.resolved(size);
     state->keys[i] = key;
-    // Every textured layer may take the exact path (Fast LIC on coarse triangles).
-    state->exact_fields[i] = lic_source_field(key);
     state->surface->streamlines(key.follow);  // built now, not during the first pixels
     if (texture.method == LicMethod::Fast) {
       fast_keys.push_back(key);
       fast_layers.push_back(i);
-      state->coarse_edge[i] = kCoarseEdge * key.noise.noise_scale;
+    } else {
+      state->exact_fields[i] = lic_source_field(key);
     }
   }
   // Turbulence is low-frequency noise: evaluated once per vertex, interpolated per point.
@@ -130,7 +127,6 @@ void WatercolorLook::prepare(const PreparedObject& object) {
                                             turbulence_noise(vertices[v], scale, layer.texture.source.noise.seed));
   }
   const std::vector<std::shared_ptr<const LicTexture>> built = state->surface->lic_textures(fast_keys);
-  if (!fast_keys.empty()) state->longest_edge = longest_edges(state->surface->mesh());
   for (size_t k = 0; k < built.size(); ++k) state->textures[fast_layers[k]] = built[k];
 
   std::lock_guard<std::mutex> lock(prepare_mutex_);
@@ -146,7 +142,7 @@ std::shared_ptr<const PreparedSurface> WatercolorLook::surface(int object_index)
 float WatercolorLook::layer_texture(const ObjectState& state, size_t layer, const ShadingPoint& point) const {
   const LayerTexture& texture = parameters_.layers[layer].texture;
   float t;
-  if (texture.method == LicMethod::Fast && !(state.longest_edge[point.triangle] > state.coarse_edge[layer])) {
+  if (texture.method == LicMethod::Fast) {
     t = state.textures[layer]->evaluate(int(point.triangle), point.barycentric);
   } else {
     const LicTextureKey& key = state.keys[layer];

@@ -48,8 +48,6 @@ class WatercolorLook final : public Look {
     std::vector<std::shared_ptr<const LicTexture>> textures;  // per layer; null unless textured with Fast LIC
     std::vector<ScalarField3D> exact_fields;                  // per layer; empty unless textured exactly
     std::vector<LicTextureKey> keys;                          // per layer: its texture in object units
-    std::vector<float> coarse_edge;                           // per layer: a longer triangle edge takes exact LIC
-    std::vector<float> longest_edge;                          // per triangle of the surface's mesh (Fast LIC only)
     float curvature_scale = 1.0f;                             // 1 / the transform's mean scale
     std::vector<std::vector<float>> turbulence;               // per layer, per vertex; empty without turbulence
   };

@@ -43,12 +43,10 @@ enum class LayerKind { Diffuse, Unlit, Brush };
 // Which of the paper's two thickness formulas a layer uses (a brush layer may use either).
 enum class LayerLighting { Diffuse, Unlit };
 // Exact: LIC per shading point (the paper's way); Fast: Fast LIC at the
-// vertices, interpolated, except on triangles too big for the noise (an edge
-// longer than kCoarseEdge × noise_scale), which take the exact path, so the
-// mesh never shows through: a 12-triangle cube, a CAD part's long thin
-// triangles and a fine scan give the same wash.
+// vertices, interpolated, and on triangles too big for the noise (an edge
+// longer than kLicPatchSpacing × noise_scale) exact LIC at a grid of texels
+// inside them (look/surface_preparation.h), so the mesh never shows through.
 enum class LicMethod { Fast, Exact };
-inline constexpr float kCoarseEdge = 0.5f;
 // How a texture's lengths (noise_scale, length, step) are given: as fractions
 // of the object's size (look/object_size.h: half its bounding-box diagonal in
 // object space), so one style reads the same on a 0.15-unit bunny and a

@@ -3,7 +3,9 @@
 // on the mesh's vertices, as Lum & Ma 2001 §6 suggest for speed. Values live
 // at the vertices and shading interpolates them barycentrically, so detail is
 // limited to the mesh's vertex density (the watercolor look renders the
-// subdivided mesh).
+// subdivided mesh), except in triangles given patches (add_patches,
+// lic_patches.h): texel grids of exact LIC inside triangles too coarse for
+// the noise.
 //
 // Fast LIC: one long streamline, sampled every h, serves every vertex it
 // passes. With samples f_j = f(σ(j·h)), the convolution at sample i is a
@@ -36,6 +38,7 @@
 
 #pragma once
 
+#include "texture/lic_patches.h"
 #include "texture/surface_lic.h"
 
 #include <memory>
@@ -72,10 +75,20 @@ class LicTexture {
   LicTexture() = default;  // empty: evaluate only a built texture
   bool empty() const { return values_.empty(); }
 
-  // Barycentric interpolation of the vertex values (Embree's u, v). Apply the
-  // post-LIC gain/bias to this value (after interpolation, so it can sharpen
-  // inside a triangle).
+  // Gives the triangles with an edge longer than `spacing` texels of exact LIC
+  // (lic_patches.h), of `field` (the one this texture was built from) along
+  // `streamlines` (the same; they must outlive the texture) with `params`.
+  void add_patches(const SurfaceStreamlines& streamlines, ScalarField3D field, const LicParams& params,
+                   float spacing) {
+    patches_ = std::make_shared<const LicPatches>(streamlines, std::move(field), params, spacing, values_);
+  }
+  const LicPatches* patches() const { return patches_.get(); }
+
+  // Barycentric interpolation of the vertex values (Embree's u, v), or of a
+  // patch's texels. Apply the post-LIC gain/bias to this value (after
+  // interpolation, so it can sharpen inside a triangle).
   float evaluate(int triangle, const Vec2f& barycentric) const {
+    if (patches_ && patches_->resolution(triangle) != 1) return patches_->evaluate(triangle, barycentric);
     const Vec3i& tri = (*triangles_)[triangle];
     return (1.0f - barycentric.x() - barycentric.y()) * values_[tri[0]] + barycentric.x() * values_[tri[1]] +
            barycentric.y() * values_[tri[2]];
@@ -88,6 +101,7 @@ class LicTexture {
 
   std::shared_ptr<const std::vector<Vec3i>> triangles_;
   std::vector<float> values_;
+  std::shared_ptr<const LicPatches> patches_;  // null: vertex values only
 };
 
 }  // namespace limner

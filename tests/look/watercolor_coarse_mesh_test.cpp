@@ -1,8 +1,9 @@
-// Fast LIC must not show the mesh (issue 11): on triangles too big for the
-// noise (an edge longer than kCoarseEdge × noise_scale) the fast method takes
-// the exact path per shading point, so a 12-triangle cube's texture is the
-// exact method's, streaky rather than interpolated between 8 corners; on a
-// mesh fine enough for the noise Fast LIC stays close to exact.
+// Fast LIC must not show the mesh (issue 11): triangles too big for the
+// noise (an edge longer than kLicPatchSpacing × noise_scale) get patches of
+// exact-LIC texels (texture/lic_patches.h), so a 12-triangle cube's texture
+// stays close to the exact method's, streaky rather than interpolated
+// between 8 corners; on a mesh fine enough for the noise Fast LIC stays close
+// to exact.
 #include "look/watercolor_parameters.h"
 #include "render/renderer.h"
 #include "support/test_scene.h"
@@ -38,7 +39,7 @@ ImageBuffer texture_aov(const std::string& mesh, int subdivision, const std::str
 
 struct Comparison {
   int pixels = 0;
-  double mean_difference = 0.0, max_difference = 0.0;
+  double mean_difference = 0.0, max_difference = 0.0, rms_difference = 0.0;
   double deviation = 0.0;  // of the exact texture: it has structure
 };
 
@@ -53,11 +54,13 @@ Comparison compare(const ImageBuffer& fast, const ImageBuffer& exact) {
       ++c.pixels;
       c.mean_difference += std::abs(f - e);
       c.max_difference = std::max(c.max_difference, std::abs(f - e));
+      c.rms_difference += (f - e) * (f - e);
       sum += e;
       sum_squares += e * e;
     }
   if (c.pixels > 0) {
     c.mean_difference /= c.pixels;
+    c.rms_difference = std::sqrt(c.rms_difference / c.pixels);
     const double mean = sum / c.pixels;
     c.deviation = std::sqrt(std::max(0.0, sum_squares / c.pixels - mean * mean));
   }
@@ -67,10 +70,14 @@ Comparison compare(const ImageBuffer& fast, const ImageBuffer& exact) {
 TEST(WatercolorCoarseMesh, TwelveTriangleCubeGetsTheExactTexture) {
   const Comparison c = compare(texture_aov("builtin:cube", 0, "fast"), texture_aov("builtin:cube", 0, "exact"));
   ASSERT_GT(c.pixels, 1000);
-  EXPECT_LT(c.max_difference, 1e-5);
   // Interpolating 4 corner values per face would give smooth ramps; the
-  // exact wash has the noise's streaks.
+  // exact wash has the noise's streaks, and the patches follow them: their
+  // RMSE from the exact texture is a fraction of its deviation (0.022 against
+  // 0.16, 0.14 σ, when written: texels 0.3 to 0.45 noise scales apart, as fine
+  // as the triangles whose vertex values alone serve).
   EXPECT_GT(c.deviation, 0.03);
+  EXPECT_GT(c.max_difference, 0.0);  // the patches really ran
+  EXPECT_LT(c.rms_difference, 0.2 * c.deviation) << "RMSE " << c.rms_difference << ", deviation " << c.deviation;
 }
 
 TEST(WatercolorCoarseMesh, FineMeshKeepsFastLicCloseToExact) {

@@ -1,6 +1,11 @@
 // Surface LIC: streamlines against analytic curves on a plane and a cylinder,
 // LIC of functions whose average along a line is known, the anisotropy LIC
-// must create, and Fast LIC against the exact per-point path.
+// must create, Fast LIC against the exact per-point path, and the patches of
+// coarse triangles (texture/lic_patches.h) against the analytic LIC of a
+// constant-direction field on a plane (a 1-D box filter of the noise along
+// it, summed here directly, without streamlines), seamless across an edge
+// whose triangles have different resolutions, the same for any thread count.
+#include "texture/lic_patches.h"
 #include "texture/lic_texture.h"
 #include "texture/noise_texture.h"
 #include "texture/surface_lic.h"
@@ -10,6 +15,7 @@
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
 
 #include <cmath>
 #include <set>
@@ -484,6 +490,141 @@ TEST(LicTexture, DeterministicAndIndependentOfThreadCount) {
   ASSERT_EQ(layers.size(), 2u);
   EXPECT_EQ(layers[0].vertex_values(), first);
   EXPECT_EQ(layers[1].vertex_values(), LicTexture::build(streamlines, g, params).vertex_values());
+}
+
+// ---------------------------------------------------------------- patches
+
+struct Errors {
+  double patched = 0.0, vertices_only = 0.0, exact = 0.0, deviation = 0.0;  // RMS
+};
+
+TEST(LicPatches, ConstantFieldOnACoarsePlaneIsABoxFilterOfTheNoiseAlongIt) {
+  // 8 triangles with edges of 1 and 1.41 against a noise scale of 0.1: far too
+  // coarse for vertex values. Along a constant field e_x, with a box kernel of
+  // 2n + 1 samples h apart, LIC at (x, y) is (1 / (2n + 1)) Σ_j f(x + j·h, y),
+  // for points whose streamline stays on the plane.
+  const TriangleMesh mesh = plane_mesh(2);
+  const SurfaceStreamlines streamlines(mesh, std::vector<Vec3f>(mesh.vertex_count(), Vec3f(1, 0, 0)));
+  const float noise_scale = 0.1f;
+  const NoiseTexture noise({noise_scale, 1, 7});
+  const ScalarField3D f = [&](const Vec3f& p) { return noise.evaluate(p); };
+  const float h = 0.01f;
+  const int n = 20;
+  const LicParams params{2.0f * n * h, h, LicKernel::Box};
+  ASSERT_EQ(streamlines.samples_per_side(params), n);
+  LicTexture texture = LicTexture::build(streamlines, f, params);
+  const LicTexture vertices_only = texture;
+  texture.add_patches(streamlines, f, params, 0.5f * noise_scale);
+  ASSERT_NE(texture.patches(), nullptr);
+  EXPECT_EQ(texture.patches()->patched_triangles(), mesh.triangle_count());
+  EXPECT_EQ(texture.patches()->exact_triangles(), 0u);
+
+  HashRng rng(3);
+  Errors e;
+  double sum = 0.0, sum_squares = 0.0;
+  const int count = 2000;
+  for (int k = 0; k < count; ++k) {
+    const float x = rng.next_range(-0.75f, 0.75f), y = rng.next_range(-0.75f, 0.75f);
+    double truth = 0.0;
+    for (int j = -n; j <= n; ++j) truth += f(Vec3f(x + float(j) * h, y, 0.0f));
+    truth /= double(2 * n + 1);
+    const SurfaceLocation at = locate_on_plane(mesh, x, y);
+    auto squared = [&](double value) { return (value - truth) * (value - truth) / count; };
+    e.patched += squared(texture.evaluate(at.triangle, at.barycentric));
+    e.vertices_only += squared(vertices_only.evaluate(at.triangle, at.barycentric));
+    e.exact += squared(lic_at_point(streamlines, at, f, params));
+    sum += truth;
+    sum_squares += truth * truth;
+  }
+  e.patched = std::sqrt(e.patched);
+  e.vertices_only = std::sqrt(e.vertices_only);
+  e.exact = std::sqrt(e.exact);
+  e.deviation = std::sqrt(sum_squares / count - (sum / count) * (sum / count));
+  // The reference path is the analytic sum (up to float rounding); the LIC'd
+  // noise has structure (σ 0.067); the patches' RMSE stays within 0.15 σ
+  // (0.0065, 0.097 σ, when written), where the 9 vertices alone miss by more
+  // than σ itself (1.3 σ).
+  EXPECT_LT(e.exact, 1e-5);
+  EXPECT_GT(e.deviation, 0.03);
+  EXPECT_LT(e.patched, 0.15 * e.deviation) << "patched RMSE " << e.patched << ", deviation " << e.deviation;
+  EXPECT_GT(e.vertices_only, e.deviation) << "vertex-only RMSE " << e.vertices_only;
+}
+
+TEST(LicPatches, SeamlessAcrossAnEdgeBetweenResolutions) {
+  // Two triangles on the edge (0, 0)–(1, 0): a tall one (its long sides need
+  // N = 64 at spacing 0.05) and a flat one (N = 32, from the shared edge).
+  TriangleMesh mesh;
+  mesh.positions = {Vec3f(0, 0, 0), Vec3f(1, 0, 0), Vec3f(0.5f, 2.0f, 0), Vec3f(0.5f, -0.1f, 0)};
+  mesh.triangles = {Vec3i(0, 1, 2), Vec3i(1, 0, 3)};
+  const std::vector<Vec3f> field = {Vec3f(0.6f, 0.8f, 0), Vec3f(0.8f, 0.6f, 0), Vec3f(0, 1, 0), Vec3f(1, 0, 0)};
+  const SurfaceStreamlines streamlines(mesh, field);
+  const NoiseTexture noise({0.1f, 2, 5});
+  const ScalarField3D f = [&](const Vec3f& p) { return noise.evaluate(p); };
+  const LicParams params{0.3f, 0.0f, LicKernel::Hann};
+  LicTexture texture = LicTexture::build(streamlines, f, params);
+  texture.add_patches(streamlines, f, params, 0.05f);
+  ASSERT_EQ(texture.patches()->resolution(0), 64);
+  ASSERT_EQ(texture.patches()->resolution(1), 32);
+  double largest_jump = 0.0, largest_step = 0.0;
+  float previous = texture.evaluate(0, Vec2f(0, 0));
+  for (int k = 0; k <= 1000; ++k) {
+    const float t = float(k) / 1000.0f;  // (t, 0): barycentric u = t in triangle 0, 1 − t from corner 1 in triangle 1
+    const float tall = texture.evaluate(0, Vec2f(t, 0.0f));
+    const float flat = texture.evaluate(1, Vec2f(1.0f - t, 0.0f));
+    largest_jump = std::max(largest_jump, double(std::abs(tall - flat)));
+    largest_step = std::max(largest_step, double(std::abs(tall - previous)));
+    previous = tall;
+  }
+  EXPECT_LT(largest_jump, 1e-5);
+  EXPECT_GT(largest_step, 0.0);  // the edge has texture, not a constant
+}
+
+TEST(LicPatches, SameValuesForAnyThreadCountAndFillingOrder) {
+  const TriangleMesh mesh = plane_mesh(3);
+  std::vector<Vec3f> field;
+  for (const Vec3f& p : mesh.positions) field.push_back(Vec3f(-p.y() - 0.3f, p.x() + 0.2f, 0.0f).normalized());
+  const SurfaceStreamlines streamlines(mesh, field);
+  const NoiseTexture noise({0.08f, 2, 9});
+  const ScalarField3D f = [&](const Vec3f& p) { return noise.evaluate(p); };
+  const LicParams params{0.3f, 0.0f, LicKernel::Hann};
+  const LicTexture base = LicTexture::build(streamlines, f, params);
+  std::vector<SurfaceLocation> points;
+  HashRng rng(11);
+  for (int k = 0; k < 4000; ++k) points.push_back(locate_on_plane(mesh, rng.next_range(-0.99f, 0.99f), rng.next_range(-0.99f, 0.99f)));
+
+  std::vector<float> serial(points.size()), parallel(points.size()), reversed(points.size());
+  {
+    tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
+    LicTexture texture = base;
+    texture.add_patches(streamlines, f, params, 0.04f);
+    for (size_t k = 0; k < points.size(); ++k) serial[k] = texture.evaluate(points[k].triangle, points[k].barycentric);
+  }
+  {
+    LicTexture texture = base;
+    texture.add_patches(streamlines, f, params, 0.04f);
+    tbb::parallel_for(size_t(0), points.size(), [&](size_t k) {
+      parallel[k] = texture.evaluate(points[k].triangle, points[k].barycentric);
+    });
+  }
+  {
+    LicTexture texture = base;
+    texture.add_patches(streamlines, f, params, 0.04f);
+    for (size_t k = points.size(); k-- > 0;) reversed[k] = texture.evaluate(points[k].triangle, points[k].barycentric);
+  }
+  EXPECT_EQ(serial, parallel);
+  EXPECT_EQ(serial, reversed);
+}
+
+TEST(LicPatches, TrianglesFineEnoughKeepTheVertexValues) {
+  const TriangleMesh mesh = plane_mesh(40);  // edges of 0.05 and 0.07
+  const SurfaceStreamlines streamlines(mesh, std::vector<Vec3f>(mesh.vertex_count(), Vec3f(1, 0, 0)));
+  const ScalarField3D f = [](const Vec3f& p) { return 0.5f + 0.4f * std::sin(7.0f * p.y()); };
+  LicTexture texture = LicTexture::build(streamlines, f, LicParams{});
+  const LicTexture plain = texture;
+  texture.add_patches(streamlines, f, LicParams{}, 0.1f);
+  EXPECT_EQ(texture.patches()->patched_triangles(), 0u);
+  for (int t : {0, 333, 1999})
+    EXPECT_EQ(texture.evaluate(t, Vec2f(0.2f, 0.3f)), plain.evaluate(t, Vec2f(0.2f, 0.3f)));
 }
 
 }  // namespace

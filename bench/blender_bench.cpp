@@ -7,10 +7,15 @@
 // with Workbench, from the same camera at the same size, with the same number
 // of threads. Times: limner's scene preparation + render, in this process;
 // Blender's `bpy.ops.render.render` alone, timed inside Blender (its start-up
-// and import excluded), each the median of 3 runs after a warm-up.
+// and import excluded), each the median of 3 runs after a warm-up; limner
+// also from cold caches (its preparation, and the Fast LIC patches the render
+// fills, paid in every run), the median of 3.
 // Targets: watercolor >= 20x faster than Cycles 16 spp, and faster than Workbench.
 // Without Blender the comparison is skipped. Speed is measured here, never asserted in tests.
 #include "bench_timing.h"
+#include "look/surface_preparation.h"
+#include "render/embree_mesh_cache.h"
+#include "render/render_mesh_cache.h"
 #include "render/renderer.h"
 #include "scene/builtin_meshes.h"
 #include "scene/scene_loader.h"
@@ -125,16 +130,32 @@ int main() {
     "styles": {"wash": {"look": "watercolor"}}})";
   const SceneDesc scene = load_scene_file(folder / "scene.json", {});
   double prepare = 0.0;
-  const double limner = bench::median_seconds(3, [&] {
+  auto render = [&] {
     const auto start = bench::Clock::now();
     const RenderScene render_scene(scene);
     prepare = bench::seconds_since(start);
     render_image(render_scene, RenderOptions{});
-  });
+  };
+  // Cold: every cache cleared, so the preparation and the Fast LIC patches
+  // (filled as the render meets the coarse triangles) are all paid.
+  double cold_prepare = 0.0;
+  const double cold = bench::median_seconds(
+      3,
+      [&] {
+        clear_surface_cache();
+        clear_render_mesh_cache();
+        clear_embree_mesh_cache();
+        render();
+        cold_prepare = prepare;
+      },
+      0);
+  const double limner = bench::median_seconds(3, render);
   std::printf("limner watercolor against Blender 3.4 (built-in teapot, %zu triangles, %dx%d, %d threads)\n",
               teapot->triangle_count(), kWidth, kHeight, threads);
   std::printf("  limner watercolor (default quality, %d spp, prepare + render): %8.1f ms (of which prepare %.1f ms, last run)\n",
               scene.render.spp, limner * 1e3, prepare * 1e3);
+  std::printf("  the same from cold caches (preparation, LIC patches):          %8.1f ms (of which prepare %.1f ms, last run)\n",
+              cold * 1e3, cold_prepare * 1e3);
   if (std::system("command -v blender > /dev/null 2>&1") != 0) {
     std::printf("  Blender is not installed: the comparison is skipped\n");
     fs::remove_all(folder);
@@ -147,9 +168,9 @@ int main() {
     return 0;
   }
   const double cycles = blender.at("cycles"), workbench = blender.at("workbench");
-  std::printf("  Blender Cycles, CPU, 16 samples, no denoising:                %8.1f ms   limner %.1fx faster (target >= 20)\n",
-              cycles * 1e3, cycles / limner);
-  std::printf("  Blender Workbench:                                             %8.1f ms   limner %.2fx as fast (target > 1)\n",
-              workbench * 1e3, workbench / limner);
+  std::printf("  Blender Cycles, CPU, 16 samples, no denoising:                %8.1f ms   limner %.1fx faster (target >= 20), cold %.1fx\n",
+              cycles * 1e3, cycles / limner, cycles / cold);
+  std::printf("  Blender Workbench:                                             %8.1f ms   limner %.2fx as fast (target > 1), cold %.2fx\n",
+              workbench * 1e3, workbench / limner, workbench / cold);
   return 0;
 }

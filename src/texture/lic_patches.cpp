@@ -45,6 +45,8 @@ LicPatches::LicPatches(const SurfaceStreamlines& streamlines, ScalarField3D fiel
       wanted[t] = std::max(wanted[t], samples_along(positions[a], positions[b], spacing));
     }
   // The cap, lowered until every patch fits the node budget.
+  resolution_.assign(count, 1);
+  if (std::all_of(wanted.begin(), wanted.end(), [](int n) { return n == 1; })) return;  // a fine mesh
   int cap = kMaxResolution;
   for (;;) {
     size_t total = 0;
@@ -53,7 +55,6 @@ LicPatches::LicPatches(const SurfaceStreamlines& streamlines, ScalarField3D fiel
     if (total <= kMaxNodes || cap <= 2) break;
     cap /= 2;
   }
-  resolution_.resize(count);
   offset_.resize(count);
   size_t total = 0;
   for (size_t t = 0; t < count; ++t) {

@@ -78,9 +78,11 @@ class LicTexture {
   // Gives the triangles with an edge longer than `spacing` texels of exact LIC
   // (lic_patches.h), of `field` (the one this texture was built from) along
   // `streamlines` (the same; they must outlive the texture) with `params`.
+  // Where no triangle is that coarse the texture stays as it was (patches() null).
   void add_patches(const SurfaceStreamlines& streamlines, ScalarField3D field, const LicParams& params,
                    float spacing) {
-    patches_ = std::make_shared<const LicPatches>(streamlines, std::move(field), params, spacing, values_);
+    auto patches = std::make_shared<const LicPatches>(streamlines, std::move(field), params, spacing, values_);
+    if (patches->patched_triangles() > 0 || patches->exact_triangles() > 0) patches_ = std::move(patches);
   }
   const LicPatches* patches() const { return patches_.get(); }
 

@@ -622,7 +622,7 @@ TEST(LicPatches, TrianglesFineEnoughKeepTheVertexValues) {
   LicTexture texture = LicTexture::build(streamlines, f, LicParams{});
   const LicTexture plain = texture;
   texture.add_patches(streamlines, f, LicParams{}, 0.1f);
-  EXPECT_EQ(texture.patches()->patched_triangles(), 0u);
+  EXPECT_EQ(texture.patches(), nullptr);
   for (int t : {0, 333, 1999})
     EXPECT_EQ(texture.evaluate(t, Vec2f(0.2f, 0.3f)), plain.evaluate(t, Vec2f(0.2f, 0.3f)));
 }

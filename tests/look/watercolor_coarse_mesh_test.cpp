@@ -4,6 +4,7 @@
 // stays close to the exact method's, streaky rather than interpolated
 // between 8 corners; on a mesh fine enough for the noise Fast LIC stays close
 // to exact.
+#include "look/surface_preparation.h"
 #include "look/watercolor_parameters.h"
 #include "render/renderer.h"
 #include "support/test_scene.h"
@@ -11,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 namespace limner {
 namespace {
@@ -29,11 +31,12 @@ std::string scene(const std::string& mesh, int subdivision, const std::string& m
   })";
 }
 
-ImageBuffer texture_aov(const std::string& mesh, int subdivision, const std::string& method) {
+ImageBuffer texture_aov(const std::string& mesh, int subdivision, const std::string& method, int threads = 0) {
   const SceneDesc desc = scene_from_json(scene(mesh, subdivision, method));  // RenderScene keeps a reference
   const RenderScene render_scene(desc);
   RenderOptions options;
   options.aovs = {"layer0.texture", "objectid"};
+  options.threads = threads;
   return render_image(render_scene, options);
 }
 
@@ -78,6 +81,23 @@ TEST(WatercolorCoarseMesh, TwelveTriangleCubeGetsTheExactTexture) {
   EXPECT_GT(c.deviation, 0.03);
   EXPECT_GT(c.max_difference, 0.0);  // the patches really ran
   EXPECT_LT(c.rms_difference, 0.2 * c.deviation) << "RMSE " << c.rms_difference << ", deviation " << c.deviation;
+}
+
+TEST(WatercolorCoarseMesh, PatchesGiveTheSameImageForAnyThreadCount) {
+  // The patches are filled by whichever thread meets a triangle first; the
+  // surface cache would keep them from one render to the next, so it is
+  // cleared and every render fills its own.
+  std::vector<std::vector<float>> textures;
+  for (int threads : {1, 2, 3}) {
+    clear_surface_cache();
+    const ImageBuffer image = texture_aov("builtin:cube", 0, "fast", threads);
+    const int channel = image.channel_index("layer0.texture");
+    std::vector<float>& values = textures.emplace_back();
+    for (int y = 0; y < image.height(); ++y)
+      for (int x = 0; x < image.width(); ++x) values.push_back(image.at(x, y, channel));
+  }
+  EXPECT_EQ(textures[0], textures[1]);
+  EXPECT_EQ(textures[0], textures[2]);
 }
 
 TEST(WatercolorCoarseMesh, FineMeshKeepsFastLicCloseToExact) {

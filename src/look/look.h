@@ -3,8 +3,10 @@
 // `painterly` implement it; the renderer composites the stack over the paper.
 #pragma once
 
+#include "core/check.h"
 #include "core/parameters.h"
 #include "geometry/refined_surface.h"
+#include "look/aov_slots.h"
 #include "look/layer_effects.h"
 #include "look/layer_stack.h"
 #include "look/shading_point.h"
@@ -17,22 +19,44 @@
 
 namespace limner {
 
-// An AOV a look can write. A scalar is channel `name`; a vector has
-// components name.X/.Y/.Z; a colour name.R/.G/.B; a 2-vector name.U/.V.
-struct AovChannel {
-  enum class Kind { Scalar, Vector, Color, UV };
-  std::string name;
-  Kind kind = Kind::Scalar;
-
-  int components() const;
-  std::vector<std::string> channel_names() const;
-};
-
 struct ShadeResult {
   LayerStack stack;
-  // The look's AOV values, laid out in the order of aov_channels(), each
-  // channel's components consecutive. Sized by the renderer.
-  std::vector<float> aov;
+
+  // The look's AOVs (look/aov_slots.h): where this render wants each slot
+  // (null: none) and their values, zero until shade() writes them. The
+  // renderer sets both before every shade (begin_aovs).
+  const AovRequest* aovs = nullptr;
+  std::vector<float> aov_values;
+
+  void begin_aovs(const AovRequest* request) {
+    aovs = request;
+    aov_values.assign(request ? size_t(request->size()) : 0, 0.0f);
+  }
+  // Whether this render wants `slot` (a look may skip computing what nobody asked for).
+  bool wants(AovSlot slot) const { return aovs && aovs->offset(slot) >= 0; }
+  void write(AovSlot slot, float value) {
+    if (float* target = target_of(slot, 1)) target[0] = value;
+  }
+  void write(AovSlot slot, const Vec2f& value) { write_components(slot, value.data(), 2); }
+  void write(AovSlot slot, const Vec3f& value) { write_components(slot, value.data(), 3); }
+  void write(AovSlot slot, const Rgb& value) { write_components(slot, value.data(), 3); }
+  // What was written to component `k` of `slot` (0 when it was not wanted).
+  float value(AovSlot slot, int k = 0) const {
+    const int offset = aovs ? aovs->offset(slot) : -1;
+    return offset >= 0 ? aov_values[size_t(offset + k)] : 0.0f;
+  }
+
+ private:
+  float* target_of(AovSlot slot, int components) {
+    LIMNER_DCHECK(slot.components == components, "an AOV written with the wrong number of components");
+    (void)components;
+    const int offset = aovs ? aovs->offset(slot) : -1;
+    return offset >= 0 ? &aov_values[size_t(offset)] : nullptr;
+  }
+  void write_components(AovSlot slot, const float* value, int components) {
+    if (float* target = target_of(slot, components))
+      for (int k = 0; k < components; ++k) target[k] = value[k];
+  }
 };
 
 // One object as the renderer prepared it: its description and the mesh that
@@ -58,6 +82,7 @@ class Look {
   virtual ~Look() = default;
   virtual std::string name() const = 0;
 
+  // The AOVs shade() can write, each through its slot (look/aov_slots.h).
   virtual std::vector<AovChannel> aov_channels() const { return {}; }
 
   // What each layer of the stacks shade() makes is, bottom first (for the

@@ -17,7 +17,6 @@ namespace limner {
 
 namespace {
 
-constexpr int kFixedAovFloats = 2 + 3 + 4 + 4;  // painterly_uv, painterly_N, underpainting, outline
 constexpr int kEdgeNoiseOctaves = 2;  // ragged rims and outlines; the strokes' wobble has one
 constexpr float kOpaqueThickness = 1000.0f;     // a KM layer this thick hides what is under it
 // The box projection's seams: the normal that picks a side is moved by up to
@@ -159,7 +158,17 @@ PainterlyLook::PainterlyLook(PainterlyParameters parameters)
   if (unprepared_uv.kind == UvProjectionKind::Auto) unprepared_uv.kind = UvProjectionKind::Mesh;
   unprepared_.projection = UvProjection(unprepared_uv, cube);
   unprepared_.size = std::sqrt(3.0f);
-  aov_floats_ = kFixedAovFloats + 4 * parameters_.strokes.layers;
+  const AovLayout layout(aov_channels());
+  slots_.uv = layout.slot("painterly_uv");
+  slots_.N = layout.slot("painterly_N");
+  slots_.underpainting_alpha = layout.slot("underpainting.alpha");
+  slots_.underpainting_color = layout.slot("underpainting.color");
+  slots_.outline_alpha = layout.slot("outline.alpha");
+  slots_.outline_color = layout.slot("outline.color");
+  for (int k = 1; k <= parameters_.strokes.layers; ++k) {
+    slots_.layer_alpha.push_back(layout.slot("layer" + std::to_string(k) + ".alpha"));
+    slots_.layer_color.push_back(layout.slot("layer" + std::to_string(k) + ".color"));
+  }
 }
 
 std::vector<AovChannel> PainterlyLook::aov_channels() const {
@@ -219,11 +228,7 @@ void PainterlyLook::shade(const ShadingPoint& point, std::span<const LightSample
   LayerStack& stack = result.stack;
   stack.clear();
   stack.compositing = Compositing::Blend;
-  float* aov = int(result.aov.size()) >= aov_floats_ ? result.aov.data() : nullptr;
-  // Unpainted points report zeros (the painted path writes every value).
-  auto clear_aovs = [&] {
-    if (aov) std::fill(aov + 2, aov + aov_floats_, 0.0f);
-  };
+  // Unpainted points report zeros: the AOVs start at 0 (ShadeResult::begin_aovs), and only painting writes them.
 
   const PreparedSurface& surface = surface_for(point.object_index);
   const UvProjection& projection = surface.projection;
@@ -235,10 +240,7 @@ void PainterlyLook::shade(const ShadingPoint& point, std::span<const LightSample
                                           2.0f * box_seam_noise_.evaluate(noise_point + Vec3f(17.3f, 0, 0)) - 1.0f,
                                           2.0f * box_seam_noise_.evaluate(noise_point + Vec3f(0, 31.7f, 0)) - 1.0f);
   const Vec2f uv = projection.project(point.P_paint(), point.uv, side_normal);
-  if (aov) {
-    aov[0] = uv.x();
-    aov[1] = uv.y();
-  }
+  result.write(slots_.uv, uv);
 
   // Sides (Fig. 15): a single-sided surface is not painted from behind.
   Vec3f N = point.N, Ng = point.Ng;
@@ -246,7 +248,6 @@ void PainterlyLook::shade(const ShadingPoint& point, std::span<const LightSample
     if (p.sides == PaintedSides::Single) {
       stack.coverage = 0.0f;
       stack.see_through = true;  // not painted from behind: what lies further on shows
-      clear_aovs();
       return;
     }
     N = -N;
@@ -284,7 +285,6 @@ void PainterlyLook::shade(const ShadingPoint& point, std::span<const LightSample
     // The broken edge: the canvas where nothing is behind, else what is behind.
     stack.coverage = 0.0f;
     stack.see_through = true;
-    clear_aovs();
     return;
   }
   stack.coverage = 1.0f;
@@ -320,12 +320,10 @@ void PainterlyLook::shade(const ShadingPoint& point, std::span<const LightSample
       normal_outline && V_dot_N < outline_threshold && is_near_silhouette() ? p.outline.opacity : 0.0f;
   const PaintLayer outline_layer{cued(p.outline.color), outline_alpha};
   if (!p.outline.above_strokes || p.compositing == Compositing::KubelkaMunk) stack.layers.push_back(outline_layer);
-  if (aov) {
-    aov[5] = p.underpainting.opacity;
-    for (int c = 0; c < 3; ++c) aov[6 + c] = underpainting_color[c];
-    aov[9] = outline_alpha;
-    for (int c = 0; c < 3; ++c) aov[10 + c] = outline_layer.color[c];
-  }
+  result.write(slots_.underpainting_alpha, p.underpainting.opacity);
+  result.write(slots_.underpainting_color, underpainting_color);
+  result.write(slots_.outline_alpha, outline_alpha);
+  result.write(slots_.outline_color, outline_layer.color);
 
   // Brush-stroke layers 1..N (Figs. 24–29). One search of the tiles around the
   // point per layer gives its strokes there and, for the bump, the layer's
@@ -334,7 +332,6 @@ void PainterlyLook::shade(const ShadingPoint& point, std::span<const LightSample
   const float stroke_opacity = p.strokes.opacity * p.underpainting.opacity;  // the thesis' final opacity
   const bool paint_strokes = layers > 0 && stroke_opacity > 0.0f;
   Vec3f N_bumped = N;
-  if (!paint_strokes && aov) std::fill(aov + kFixedAovFloats, aov + aov_floats_, 0.0f);
   if (paint_strokes) {
     // The depth fade of "fewer strokes in the distance": the finest layers go first.
     auto layer_weight = [&](int k) {
@@ -464,16 +461,12 @@ void PainterlyLook::shade(const ShadingPoint& point, std::span<const LightSample
         layer.thickness = layer.opacity * p.strokes.thickness;
         layer.color = weights > 0.0f ? km_over_paper(km_layer(K, S, layer.thickness), Rgb::Ones()) : Rgb::Zero();
       }
-      if (aov) {
-        float* target = aov + kFixedAovFloats + 4 * (k - 1);
-        target[0] = layer.opacity;
-        for (int c = 0; c < 3; ++c) target[1 + c] = layer.color[c];
-      }
+      result.write(slots_.layer_alpha[size_t(k - 1)], layer.opacity);
+      result.write(slots_.layer_color[size_t(k - 1)], layer.color);
       stack.layers.push_back(layer);
     }
   }
-  if (aov)
-    for (int c = 0; c < 3; ++c) aov[2 + c] = N_bumped[c];
+  result.write(slots_.N, N_bumped);
   if (p.outline.above_strokes && p.compositing == Compositing::Blend) stack.layers.push_back(outline_layer);
 
   if (p.compositing == Compositing::KubelkaMunk) {

@@ -78,7 +78,11 @@ class PainterlyLook final : public Look {
   PreparedSurface unprepared_;  // for points of objects prepare() never saw
   mutable std::mutex prepare_mutex_;
   std::map<int, PreparedSurface> surfaces_;  // by object index; written only by prepare()
-  int aov_floats_ = 0;
+  // The AOVs' slots (look/aov_slots.h), taken by name once.
+  struct Slots {
+    AovSlot uv, N, underpainting_alpha, underpainting_color, outline_alpha, outline_color;
+    std::vector<AovSlot> layer_alpha, layer_color;  // stroke layer k at k − 1
+  } slots_;
 };
 
 // Pal's outline as strokes (`outline.source: "lines"`): the silhouette lines

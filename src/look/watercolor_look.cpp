@@ -19,9 +19,6 @@ namespace limner {
 
 namespace {
 
-// AOV layout: k1, k2, dir1 (3), dir2 (3), then thickness and texture per layer.
-constexpr int kCurvatureChannels = 8;
-
 // Pigment turbulence (issue 13): low-frequency density variation in object
 // space, so it sticks to the surface; two octaves of Perlin noise, each
 // layer shifted to its own noise by its texture's seed, in about [−1, 1].
@@ -33,12 +30,22 @@ float turbulence_noise(const Vec3f& P_object, float scale, uint32_t seed) {
 }  // namespace
 
 WatercolorLook::WatercolorLook(WatercolorParameters parameters) : parameters_(std::move(parameters)) {
-  aov_size_ = kCurvatureChannels + 2 * parameters_.layers.size();
   for (const WatercolorLayer& layer : parameters_.layers) {
     std::vector<ControlledEffect>& effects = controlled_.emplace_back();
     for (int e = 1; e < kControlledEffectCount; ++e)  // turbulence is applied here, not by the passes
       if (layer.effects.control.controls(ControlledEffect(e))) effects.push_back(ControlledEffect(e));
-    aov_size_ += effects.size();
+  }
+  const AovLayout layout(aov_channels());
+  slots_.k1 = layout.slot("k1");
+  slots_.k2 = layout.slot("k2");
+  slots_.dir[0] = layout.slot("dir1");
+  slots_.dir[1] = layout.slot("dir2");
+  for (size_t i = 0; i < parameters_.layers.size(); ++i) {
+    const std::string layer = "layer" + std::to_string(i);
+    LayerSlots& slots = slots_.layers.emplace_back();
+    slots.thickness = layout.slot(layer + ".thickness");
+    slots.texture = layout.slot(layer + ".texture");
+    for (ControlledEffect effect : controlled_[i]) slots.controls.push_back(layout.slot(media_control_aov(int(i), effect)));
   }
 }
 
@@ -169,23 +176,23 @@ void WatercolorLook::shade(const ShadingPoint& point, std::span<const LightSampl
   result.stack.clear();
   result.stack.compositing = Compositing::KubelkaMunk;
   const size_t layer_count = parameters_.layers.size();
-  const size_t aov_size = aov_size_;
-  if (result.aov.size() != aov_size) result.aov.assign(aov_size, 0.0f);
   LIMNER_CHECK(point.object_index >= 0 && size_t(point.object_index) < objects_.size() && objects_[point.object_index],
                "watercolor: object " + std::to_string(point.object_index) + " was not prepared");
   const ObjectState& state = *objects_[point.object_index];
   const PreparedSurface& surface = *state.surface;
-  float* aov = result.aov.data();
 
   // Curvature AOVs, interpolated from the vertices of the hit triangle.
   const Vec3i& corners = surface.mesh().triangles[point.triangle];
   const float u = point.barycentric.x(), v = point.barycentric.y(), w = 1.0f - u - v;
   const CurvatureField& curvature = surface.curvature();
-  aov[0] = (w * curvature.k1[corners[0]] + u * curvature.k1[corners[1]] + v * curvature.k1[corners[2]]) *
-           state.curvature_scale;
-  aov[1] = (w * curvature.k2[corners[0]] + u * curvature.k2[corners[1]] + v * curvature.k2[corners[2]]) *
-           state.curvature_scale;
+  if (result.wants(slots_.k1))
+    result.write(slots_.k1, (w * curvature.k1[corners[0]] + u * curvature.k1[corners[1]] + v * curvature.k1[corners[2]]) *
+                                state.curvature_scale);
+  if (result.wants(slots_.k2))
+    result.write(slots_.k2, (w * curvature.k2[corners[0]] + u * curvature.k2[corners[1]] + v * curvature.k2[corners[2]]) *
+                                state.curvature_scale);
   for (int which = 0; which < 2; ++which) {
+    if (!result.wants(slots_.dir[which])) continue;
     const std::vector<Vec3f>& d = surface.direction(which == 0 ? PrincipalDirection::Max : PrincipalDirection::Min);
     Vec3f direction = w * d[corners[0]] + u * d[corners[1]] + v * d[corners[2]];
     direction -= direction.dot(point.N_paint()) * point.N_paint();
@@ -193,21 +200,22 @@ void WatercolorLook::shade(const ShadingPoint& point, std::span<const LightSampl
     const float length = direction.norm();
     if (length > 1e-12f) direction /= length;
     else direction = Vec3f::Zero();
-    for (int k = 0; k < 3; ++k) aov[2 + 3 * which + k] = direction[k];
+    result.write(slots_.dir[which], direction);
   }
 
   // The controls of the passes' effects, before a back face returns (they hold wherever the object is).
-  for (size_t i = 0, slot = kCurvatureChannels + 2 * layer_count; i < layer_count; ++i) {
+  for (size_t i = 0; i < layer_count; ++i) {
     if (controlled_[i].empty()) continue;
     const EffectControl& control = parameters_.layers[i].effects.control;
     const Vec4f c = control_at(control, state, point);
-    for (ControlledEffect effect : controlled_[i]) aov[slot++] = c[control.channel[int(effect)]];
+    for (size_t k = 0; k < controlled_[i].size(); ++k)
+      result.write(slots_.layers[i].controls[k], c[control.channel[int(controlled_[i][k])]]);
   }
 
   Vec3f N = point.N;
   if (!point.front_facing) {
     if (!parameters_.two_sided) {
-      for (size_t i = 0; i < layer_count; ++i) aov[kCurvatureChannels + 2 * i + 1] = 0.5f;
+      for (size_t i = 0; i < layer_count; ++i) result.write(slots_.layers[i].texture, 0.5f);
       return;  // bare paper
     }
     N = -N;
@@ -254,8 +262,8 @@ void WatercolorLook::shade(const ShadingPoint& point, std::span<const LightSampl
     }
     paint.thickness = thickness;
     result.stack.layers.push_back(paint);
-    aov[kCurvatureChannels + 2 * i] = thickness;
-    aov[kCurvatureChannels + 2 * i + 1] = texture;
+    result.write(slots_.layers[i].thickness, thickness);
+    result.write(slots_.layers[i].texture, texture);
   }
 }
 

@@ -60,7 +60,15 @@ class WatercolorLook final : public Look {
   // Per layer, the media effects its control drives, each an AOV
   // layerN.control.<effect> after the thickness and texture channels.
   std::vector<std::vector<ControlledEffect>> controlled_;
-  size_t aov_size_ = 0;
+  // The AOVs' slots (look/aov_slots.h), taken by name once.
+  struct LayerSlots {
+    AovSlot thickness, texture;
+    std::vector<AovSlot> controls;  // one per controlled_ effect of the layer
+  };
+  struct Slots {
+    AovSlot k1, k2, dir[2];
+    std::vector<LayerSlots> layers;
+  } slots_;
   std::mutex prepare_mutex_;
   std::vector<std::shared_ptr<const ObjectState>> objects_;  // by object index; written only in prepare
 };

@@ -44,7 +44,7 @@ struct AovRoute {
   bool builtin = false;
   BuiltinAov which = BuiltinAov::N;
   const Look* look = nullptr;  // for a look's AOV
-  int source_offset = 0;       // into ShadeResult::aov
+  int source_offset = 0;       // into ShadeResult::aov_values
   int components = 1;
   int first_channel = 0;       // film channel of the first component
 };
@@ -66,7 +66,8 @@ struct FilmLayout {
   std::vector<AovRoute> routes;
   std::vector<CryptomatteRoute> cryptomatte;
   int motion_channel = -1;
-  std::map<const Look*, int> look_aov_sizes;
+  // What the film asks of each look: only its AOVs asked for are stored (look/aov_slots.h).
+  std::map<const Look*, AovRequest> look_requests;
   int line_alpha_channel = -1, line_type_channel = -1;  // filled by the line layer after the tiles
 };
 
@@ -82,10 +83,10 @@ std::string cryptomatte_name(const std::string& layer, const RenderObject& objec
 FilmLayout make_film_layout(const RenderScene& scene, const std::vector<std::string>& aovs) {
   FilmLayout layout;
   layout.channel_names = {"R", "G", "B", "A"};
+  std::map<const Look*, AovLayout> look_layouts;
   for (const Look* look : scene.looks()) {
-    int size = 0;
-    for (const AovChannel& channel : look->aov_channels()) size += channel.components();
-    layout.look_aov_sizes[look] = size;
+    const AovLayout& aovs = look_layouts.emplace(look, AovLayout(look->aov_channels())).first->second;
+    layout.look_requests.emplace(look, AovRequest(aovs));
   }
   for (const std::string& name : aovs) {
     bool found = false;
@@ -123,22 +124,19 @@ FilmLayout make_film_layout(const RenderScene& scene, const std::vector<std::str
     const int first_channel = int(layout.channel_names.size());
     int components = 0;
     for (const Look* look : scene.looks()) {
-      int offset = 0;
-      for (const AovChannel& channel : look->aov_channels()) {
-        if (channel.name == name) {
-          AovRoute route;
-          route.look = look;
-          route.source_offset = offset;
-          route.components = channel.components();
-          route.first_channel = first_channel;
-          layout.routes.push_back(route);
-          if (components == 0) {
-            components = channel.components();
-            for (const std::string& channel_name : channel.channel_names()) layout.channel_names.push_back(channel_name);
-          }
-          break;
-        }
-        offset += channel.components();
+      const AovLayout& aovs = look_layouts.at(look);
+      if (!aovs.has(name)) continue;
+      const AovSlot slot = aovs.slot(name);
+      AovRoute route;
+      route.look = look;
+      route.source_offset = layout.look_requests.at(look).ask(slot);
+      route.components = slot.components;
+      route.first_channel = first_channel;
+      layout.routes.push_back(route);
+      if (components == 0) {
+        components = slot.components;
+        for (const std::string& channel_name : aovs.channels()[size_t(slot.index)].channel_names())
+          layout.channel_names.push_back(channel_name);
       }
     }
   }
@@ -286,7 +284,7 @@ template <typename FirstSurface, typename EverySurface>
 bool shade_along_ray(const RenderScene& scene, const Camera& camera, const Ray& ray, const RayBatch* batch,
                      size_t batch_index, bool batch_lights, const RenderOptions& options,
                      const Rgb& paper, ShadingPoint& point, ShadeResult& result, std::vector<LightSample>& lights,
-                     const std::vector<int>& aov_size_of_object, bool see_through_shadows, uint64_t& shadow_rays,
+                     const std::vector<const AovRequest*>& aovs_of_object, bool see_through_shadows, uint64_t& shadow_rays,
                      const std::vector<SilhouetteDistanceField>& silhouettes, RaySample& sample,
                      FirstSurface&& on_surface, EverySurface&& on_coverage) {
   sample = RaySample{};
@@ -321,7 +319,7 @@ bool shade_along_ray(const RenderScene& scene, const Camera& camera, const Ray& 
       shadow_rays += sample_lights(scene, point.P, Ng_facing, lights, see_through_shadows);
     }
     const Look& look = *scene.objects()[hit.instance].look;
-    result.aov.assign(aov_size_of_object[hit.instance], 0.0f);
+    result.begin_aovs(aovs_of_object[hit.instance]);
     look.shade(point, lights, result);
     if (options.solo_layer >= 0) keep_only_layer(result.stack, size_t(options.solo_layer));
     const float coverage = clamp01(result.stack.coverage) * clamp01(point.alpha);
@@ -466,8 +464,8 @@ ImageBuffer render_image(const RenderScene& scene, const RenderOptions& options,
   if (layout.motion_channel >= 0 && options.previous_frame) previous_image = image_settings(*options.previous_frame, options);
   if (layout.motion_channel >= 0 && options.next_frame) next_image = image_settings(*options.next_frame, options);
   const bool see_through_shadows = has_see_through_materials(scene);
-  std::vector<int> aov_size_of_object;  // the look's AOV float count, per object (no map lookup per sample)
-  for (const RenderObject& object : scene.objects()) aov_size_of_object.push_back(layout.look_aov_sizes.at(object.look));
+  std::vector<const AovRequest*> aovs_of_object;  // what the film asks of each object's look (no map lookup per sample)
+  for (const RenderObject& object : scene.objects()) aovs_of_object.push_back(&layout.look_requests.at(object.look));
   // Painterly's broken edge measured from the silhouette lines needs them before shading.
   const std::vector<SilhouetteDistanceField> silhouettes = silhouette_distance_fields(scene, camera, options.threads);
 
@@ -505,7 +503,7 @@ ImageBuffer render_image(const RenderScene& scene, const RenderOptions& options,
       RaySample sample;
       bool sample_hit = false;
       const bool shaded = shade_along_ray(
-          scene, camera, ray, batch, first_ray + size_t(s), batch_lights, options, settings.paper, state.point, state.result, state.lights, aov_size_of_object,
+          scene, camera, ray, batch, first_ray + size_t(s), batch_lights, options, settings.paper, state.point, state.result, state.lights, aovs_of_object,
           see_through_shadows, state.shadow_rays, silhouettes, sample,
           [&](const ShadingPoint& first, const ShadeResult& shaded_result, const Look& look, const RayHit& hit) {
             if (!sample_hit && probe) {
@@ -524,7 +522,7 @@ ImageBuffer render_image(const RenderScene& scene, const RenderOptions& options,
               float* target = &pixel.sums[route.first_channel];
               if (!route.builtin) {
                 if (route.look != &look) continue;
-                for (int k = 0; k < route.components; ++k) target[k] += shaded_result.aov[route.source_offset + k];
+                for (int k = 0; k < route.components; ++k) target[k] += shaded_result.aov_values[route.source_offset + k];
                 continue;
               }
               switch (route.which) {

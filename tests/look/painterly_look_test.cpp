@@ -79,15 +79,16 @@ LightSample directional(const Vec3f& L, float intensity = 1.0f) {
 }
 
 ShadeResult shade(const PainterlyLook& look, const ShadingPoint& point, std::span<const LightSample> lights = {}) {
+  // Every AOV asked for, in the order of aov_channels().
+  const AovRequest every = AovRequest::every(AovLayout(look.aov_channels()));
   ShadeResult result;
-  int floats = 0;
-  for (const AovChannel& channel : look.aov_channels()) floats += channel.components();
-  result.aov.assign(floats, -1.0f);
+  result.begin_aovs(&every);
   look.shade(point, lights, result);
+  result.aovs = nullptr;  // the request ends here; its values stay
   return result;
 }
 
-// Offsets of AOVs in ShadeResult::aov, by name.
+// Offsets of AOVs in ShadeResult::aov_values when every AOV is asked for, by name.
 int aov_offset(const Look& look, const std::string& name) {
   int offset = 0;
   for (const AovChannel& channel : look.aov_channels()) {
@@ -100,11 +101,11 @@ int aov_offset(const Look& look, const std::string& name) {
 
 Rgb aov_color(const Look& look, const ShadeResult& result, const std::string& name) {
   const int o = aov_offset(look, name);
-  return Rgb(result.aov[o], result.aov[o + 1], result.aov[o + 2]);
+  return Rgb(result.aov_values[o], result.aov_values[o + 1], result.aov_values[o + 2]);
 }
 
 float aov_scalar(const Look& look, const ShadeResult& result, const std::string& name) {
-  return result.aov[aov_offset(look, name)];
+  return result.aov_values[aov_offset(look, name)];
 }
 
 void expect_color_near(const Rgb& actual, const Rgb& expected, float tolerance, const std::string& what) {
@@ -282,7 +283,7 @@ TEST(PainterlyLook, JitterBreaksThePeriodAndTheSeedChangesIt) {
     const Vec2f uv(0.011f + 0.0157f * float(n), 0.5f + 0.3f * std::sin(float(n)));
     const ShadeResult ra = shade(*a, plane.at(uv), lights), rb = shade(*b, plane.at(uv), lights);
     // Determinism: two looks from the same parameters agree bit for bit.
-    ASSERT_EQ(ra.aov, rb.aov);
+    ASSERT_EQ(ra.aov_values, rb.aov_values);
     ASSERT_EQ(composite(ra.stack, Rgb::Ones()).matrix(), composite(rb.stack, Rgb::Ones()).matrix());
     const ShadeResult shifted = shade(*a, plane.at(uv + Vec2f(1.0f / 3.0f, 0.0f)), lights);
     differs_from_period += std::abs(aov_scalar(*a, shifted, "layer3.alpha") - aov_scalar(*a, ra, "layer3.alpha")) > 1e-3f;
@@ -463,8 +464,8 @@ TEST(PainterlyLook, BumpTiltsTheNormalDownTheStrokesSlopesAndRelightsThem) {
   for (const Vec2f& offset : {Vec2f(-0.2f, 0.0f), Vec2f(0.2f, 0.0f), Vec2f(0.0f, -0.2f), Vec2f(0.0f, 0.2f)}) {
     const ShadingPoint point = plane.at(Vec2f(0.5f, 0.5f) + offset);
     const ShadeResult r0 = shade(*flat, point), r1 = shade(*bumped, point);
-    EXPECT_EQ(Vec3f(r0.aov[n], r0.aov[n + 1], r0.aov[n + 2]), Vec3f::UnitY());
-    const Vec3f N(r1.aov[n], r1.aov[n + 1], r1.aov[n + 2]);
+    EXPECT_EQ(Vec3f(r0.aov_values[n], r0.aov_values[n + 1], r0.aov_values[n + 2]), Vec3f::UnitY());
+    const Vec3f N(r1.aov_values[n], r1.aov_values[n + 1], r1.aov_values[n + 2]);
     const Vec3f direction(offset.x() / 0.2f, 0.0f, offset.y() / 0.2f);  // away from the centre
     EXPECT_NEAR(N.dot(direction), -expected_left.x(), 2e-3f) << "offset " << offset.transpose();
     EXPECT_NEAR(N.y(), expected_left.y(), 2e-3f) << "offset " << offset.transpose();
@@ -521,8 +522,8 @@ TEST(PainterlyLook, ReportsItsAovChannels) {
                                               "outline.alpha", "outline.color", "layer1.alpha", "layer1.color",
                                               "layer2.alpha", "layer2.color"}));
   const ShadeResult result = shade(*look, point_at_view_angle(10.0f, Vec2f(0.25f, 0.75f)));
-  EXPECT_EQ(result.aov[0], 0.25f);
-  EXPECT_EQ(result.aov[1], 0.75f);
+  EXPECT_EQ(result.aov_values[0], 0.25f);
+  EXPECT_EQ(result.aov_values[1], 0.75f);
 }
 
 }  // namespace

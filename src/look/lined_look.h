@@ -17,6 +17,7 @@ class LinedLook final : public Look {
   std::string name() const override { return look_->name(); }
   std::vector<AovChannel> aov_channels() const override { return look_->aov_channels(); }
   std::vector<std::string> layer_names() const override { return look_->layer_names(); }
+  std::vector<std::string> stage_names() const override { return look_->stage_names(); }
   void prepare(const PreparedObject& object) override { look_->prepare(object); }
   float silhouette_reach_pixels() const override { return look_->silhouette_reach_pixels(); }
   void shade(const ShadingPoint& point, std::span<const LightSample> lights, ShadeResult& result) const override {

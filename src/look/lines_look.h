@@ -18,6 +18,8 @@ class LinesLook final : public Look {
   explicit LinesLook(const LinesLookParameters& parameters) : parameters_(parameters) {}
   std::string name() const override { return "lines"; }
   std::vector<std::string> layer_names() const override { return {"fill"}; }
+  // One stage: the flat fill under the lines (the lines are drawn after the tiles).
+  std::vector<std::string> stage_names() const override { return {"fill"}; }
   void shade(const ShadingPoint& point, std::span<const LightSample> lights, ShadeResult& result) const override;
 
  private:

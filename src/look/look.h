@@ -89,6 +89,13 @@ class Look {
   // preview's layer breakdown: RenderOptions::solo_layer indexes this list).
   virtual std::vector<std::string> layer_names() const = 0;
 
+  // The stages shade() runs, in order, each a named step with its own input
+  // (the shading point and what the stages before it left) and output (its
+  // part of the layer stack and the AOVs): the steps of the look's paper.
+  // Its docs page lists them (LookStages.*; docs/architecture.md, "Where a
+  // new shading stage goes").
+  virtual std::vector<std::string> stage_names() const = 0;
+
   // The layers whose pigment thickness the image-space media passes work on
   // (media/), in the order of the look's layerN.thickness AOVs; empty for a
   // look that has none or whose effects are off.

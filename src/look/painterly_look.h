@@ -29,6 +29,7 @@
 
 #include "lines/line_style.h"
 #include "look/look.h"
+#include "look/shading_stages.h"
 #include "look/painterly_parameters.h"
 #include "look/stroke_layer.h"
 #include "texture/noise_texture.h"
@@ -39,6 +40,8 @@
 
 namespace limner {
 
+struct PainterlyShading;  // painterly_stages.h
+
 class PainterlyLook final : public Look {
  public:
   explicit PainterlyLook(PainterlyParameters parameters);
@@ -48,6 +51,8 @@ class PainterlyLook final : public Look {
   // then layerK.alpha and layerK.color for each stroke layer K = 1..N.
   std::vector<AovChannel> aov_channels() const override;
   std::vector<std::string> layer_names() const override;
+  // underpainting, outline, strokes, bump, compositing (painterly_stages.h).
+  std::vector<std::string> stage_names() const override;
   // Fits the UV projection to the object (auto: the mesh's UVs, else box);
   // `projection: "mesh"` on a mesh without texture coordinates is a BadInput
   // error at the style naming the object.
@@ -66,6 +71,22 @@ class PainterlyLook final : public Look {
     float size = 1.0f;
   };
   const PreparedSurface& surface_for(int object_index) const;
+
+  // The stages of shade(), in Pal's order (painterly_stages.h), each in its
+  // file painterly_<stage>.cpp; false: the point is finished.
+  static const ShadingStage<PainterlyLook, PainterlyShading> kStages[5];
+  // Whether the point is within silhouette_band of a silhouette (estimated once per point).
+  bool near_silhouette(const ShadingPoint& point, PainterlyShading& shading) const;
+  bool underpainting(const ShadingPoint& point, std::span<const LightSample> lights, PainterlyShading& shading,
+                     ShadeResult& result) const;
+  bool outline(const ShadingPoint& point, std::span<const LightSample> lights, PainterlyShading& shading,
+               ShadeResult& result) const;
+  bool strokes(const ShadingPoint& point, std::span<const LightSample> lights, PainterlyShading& shading,
+               ShadeResult& result) const;
+  bool bump(const ShadingPoint& point, std::span<const LightSample> lights, PainterlyShading& shading,
+            ShadeResult& result) const;
+  bool compositing(const ShadingPoint& point, std::span<const LightSample> lights, PainterlyShading& shading,
+                   ShadeResult& result) const;
 
   PainterlyParameters parameters_;
   StrokeLayers strokes_;

@@ -27,6 +27,8 @@ class PhongLook final : public Look {
   explicit PhongLook(const PhongParameters& parameters) : parameters_(parameters) {}
   std::string name() const override { return "phong"; }
   std::vector<std::string> layer_names() const override { return {"Phong shading"}; }
+  // One stage: Phong's illumination, ambient + Σ lights (diffuse + specular), as one opaque layer.
+  std::vector<std::string> stage_names() const override { return {"illumination"}; }
   void shade(const ShadingPoint& point, std::span<const LightSample> lights, ShadeResult& result) const override;
 
   // The shaded colour alone, shared with tests.

@@ -172,15 +172,35 @@ Vec4f WatercolorLook::control_at(const EffectControl& control, const ObjectState
   return w * mesh.colors[corners[0]] + u * mesh.colors[corners[1]] + v * mesh.colors[corners[2]];
 }
 
+// Lum & Ma's order (watercolor_look.h).
+const ShadingStage<WatercolorLook, WatercolorLook::Shading> WatercolorLook::kStages[4] = {
+    {"lighting", &WatercolorLook::lighting},
+    {"texture", &WatercolorLook::texture},
+    {"thickness", &WatercolorLook::thickness},
+    {"mixing", &WatercolorLook::mixing},
+};
+
+std::vector<std::string> WatercolorLook::stage_names() const { return stage_names_of(kStages); }
+
 void WatercolorLook::shade(const ShadingPoint& point, std::span<const LightSample> lights, ShadeResult& result) const {
   result.stack.clear();
   result.stack.compositing = Compositing::KubelkaMunk;
-  const size_t layer_count = parameters_.layers.size();
   LIMNER_CHECK(point.object_index >= 0 && size_t(point.object_index) < objects_.size() && objects_[point.object_index],
                "watercolor: object " + std::to_string(point.object_index) + " was not prepared");
-  const ObjectState& state = *objects_[point.object_index];
-  const PreparedSurface& surface = *state.surface;
+  // Per thread, so the per-layer values need no allocation per point.
+  thread_local Shading shading;
+  shading.state = objects_[point.object_index].get();
+  const size_t layer_count = parameters_.layers.size();
+  shading.highlight.assign(layer_count, 0.0f);
+  shading.texture.assign(layer_count, 0.5f);
+  shading.thickness.assign(layer_count, 0.0f);
+  write_surface_aovs(point, shading, result);
+  run_stages(*this, kStages, point, lights, shading, result);
+}
 
+void WatercolorLook::write_surface_aovs(const ShadingPoint& point, Shading& shading, ShadeResult& result) const {
+  const ObjectState& state = *shading.state;
+  const PreparedSurface& surface = *state.surface;
   // Curvature AOVs, interpolated from the vertices of the hit triangle.
   const Vec3i& corners = surface.mesh().triangles[point.triangle];
   const float u = point.barycentric.x(), v = point.barycentric.y(), w = 1.0f - u - v;
@@ -203,38 +223,63 @@ void WatercolorLook::shade(const ShadingPoint& point, std::span<const LightSampl
     result.write(slots_.dir[which], direction);
   }
 
-  // The controls of the passes' effects, before a back face returns (they hold wherever the object is).
-  for (size_t i = 0; i < layer_count; ++i) {
+  // The controls of the passes' effects (they hold wherever the object is, its back faces too).
+  for (size_t i = 0; i < parameters_.layers.size(); ++i) {
     if (controlled_[i].empty()) continue;
     const EffectControl& control = parameters_.layers[i].effects.control;
     const Vec4f c = control_at(control, state, point);
     for (size_t k = 0; k < controlled_[i].size(); ++k)
       result.write(slots_.layers[i].controls[k], c[control.channel[int(controlled_[i][k])]]);
   }
+}
 
+bool WatercolorLook::lighting(const ShadingPoint& point, std::span<const LightSample> lights, Shading& shading,
+                              ShadeResult& result) const {
+  const size_t layer_count = parameters_.layers.size();
   Vec3f N = point.N;
   if (!point.front_facing) {
     if (!parameters_.two_sided) {
       for (size_t i = 0; i < layer_count; ++i) result.write(slots_.layers[i].texture, 0.5f);
-      return;  // bare paper
+      return false;  // bare paper
     }
     N = -N;
   }
-  const float V_dot_N = std::max(0.0f, N.dot(point.V));
-  const float lightness = watercolor_lightness(N, lights);
+  shading.V_dot_N = std::max(0.0f, N.dot(point.V));
+  shading.lightness = watercolor_lightness(N, lights);
+  // H_n per layer, computed once per shininess in a row.
   float highlight = 0.0f, highlight_shininess = -1.0f;
-  Rgb lit_K, lit_S, shadow_K, shadow_S;
-  bool lit_made = false, shadow_made = false;
   for (size_t i = 0; i < layer_count; ++i) {
     const WatercolorLayer& layer = parameters_.layers[i];
     if (layer.lighting == LayerLighting::Diffuse && layer.k_specular > 0.0f && layer.shininess != highlight_shininess) {
       highlight = watercolor_highlight(N, point.V, lights, layer.shininess);
       highlight_shininess = layer.shininess;
     }
-    const float texture = layer.texture.enabled() ? layer_texture(state, i, point) : 0.5f;
-    float thickness = layer_thickness(layer, lightness, layer.k_specular > 0.0f ? highlight : 0.0f, V_dot_N,
-                                      texture);
+    shading.highlight[i] = layer.k_specular > 0.0f ? highlight : 0.0f;
+  }
+  return true;
+}
+
+bool WatercolorLook::texture(const ShadingPoint& point, std::span<const LightSample> lights, Shading& shading,
+                             ShadeResult& result) const {
+  (void)lights;
+  for (size_t i = 0; i < parameters_.layers.size(); ++i) {
+    shading.texture[i] = parameters_.layers[i].texture.enabled() ? layer_texture(*shading.state, i, point) : 0.5f;
+    result.write(slots_.layers[i].texture, shading.texture[i]);
+  }
+  return true;
+}
+
+bool WatercolorLook::thickness(const ShadingPoint& point, std::span<const LightSample> lights, Shading& shading,
+                               ShadeResult& result) const {
+  (void)lights;
+  const ObjectState& state = *shading.state;
+  const Vec3i& corners = state.surface->mesh().triangles[point.triangle];
+  const float u = point.barycentric.x(), v = point.barycentric.y(), w = 1.0f - u - v;
+  for (size_t i = 0; i < parameters_.layers.size(); ++i) {
+    const WatercolorLayer& layer = parameters_.layers[i];
+    float thickness = layer_thickness(layer, shading.lightness, shading.highlight[i], shading.V_dot_N, shading.texture[i]);
     if (!state.turbulence[i].empty()) {
+      // Pigment turbulence (issue 13): the low-frequency density variation, per vertex.
       const std::vector<float>& factor = state.turbulence[i];
       float f = w * factor[corners[0]] + u * factor[corners[1]] + v * factor[corners[2]];
       const EffectControl& control = layer.effects.control;
@@ -243,6 +288,19 @@ void WatercolorLook::shade(const ShadingPoint& point, std::span<const LightSampl
       }
       thickness *= f;
     }
+    shading.thickness[i] = thickness;
+    result.write(slots_.layers[i].thickness, thickness);
+  }
+  return true;
+}
+
+bool WatercolorLook::mixing(const ShadingPoint& point, std::span<const LightSample> lights, Shading& shading,
+                            ShadeResult& result) const {
+  (void)lights;
+  Rgb lit_K, lit_S, shadow_K, shadow_S;
+  bool lit_made = false, shadow_made = false;
+  for (size_t i = 0; i < parameters_.layers.size(); ++i) {
+    const WatercolorLayer& layer = parameters_.layers[i];
     PaintLayer paint;
     if (layer.paint_source != PaintSource::Named && point.has_material) {
       // The material's paint, inverted from the base colour here (closed form, per point).
@@ -260,11 +318,10 @@ void WatercolorLook::shade(const ShadingPoint& point, std::span<const LightSampl
       paint.K = layer.paint.K;
       paint.S = layer.paint.S;
     }
-    paint.thickness = thickness;
+    paint.thickness = shading.thickness[i];
     result.stack.layers.push_back(paint);
-    result.write(slots_.layers[i].thickness, thickness);
-    result.write(slots_.layers[i].texture, texture);
   }
+  return true;
 }
 
 std::unique_ptr<Look> create_watercolor_look(const Parameters& params, const LookContext& context) {

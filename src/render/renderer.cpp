@@ -1,8 +1,15 @@
+// The tile renderer (renderer.h). One frame: its film's channels by name
+// (film_layout.h), then the tile loop after Mitsuba 3's render_block →
+// render_sample → ImageBlock::put — render_pass (every tile, in parallel) →
+// render_tile (its pixels, in ray packets or one ray at a time) →
+// render_pixel → render_sample (one camera ray through the surfaces it
+// meets, shade_along_ray) → put_pixel (the film) — then the image-space
+// passes and the line layer.
 #include "render/renderer.h"
 
-#include "core/json_document.h"
 #include "render/adaptive_sampling.h"
 #include "render/cryptomatte.h"
+#include "render/film_layout.h"
 #include "render/film_storage.h"
 #include "render/frame_passes.h"
 #include "render/light_sampling.h"
@@ -25,166 +32,11 @@ namespace limner {
 
 namespace {
 
-enum class BuiltinAov { N, P, Z, uv, objectid };
-
-struct BuiltinAovInfo {
-  const char* name;
-  AovChannel::Kind kind;
-  BuiltinAov which;
-};
-
-constexpr BuiltinAovInfo kBuiltinAovs[] = {
-    {"N", AovChannel::Kind::Vector, BuiltinAov::N},   {"P", AovChannel::Kind::Vector, BuiltinAov::P},
-    {"Z", AovChannel::Kind::Scalar, BuiltinAov::Z},   {"uv", AovChannel::Kind::UV, BuiltinAov::uv},
-    {"objectid", AovChannel::Kind::Scalar, BuiltinAov::objectid},
-};
-
-// Where one requested AOV's values come from and which film channels they fill.
-struct AovRoute {
-  bool builtin = false;
-  BuiltinAov which = BuiltinAov::N;
-  const Look* look = nullptr;  // for a look's AOV
-  int source_offset = 0;       // into ShadeResult::aov_values
-  int components = 1;
-  int first_channel = 0;       // film channel of the first component
-};
-
-// A Cryptomatte layer's film channels and the ID of each object in it.
-struct CryptomatteRoute {
-  std::string layer;
-  int first_channel = 0;
-  std::vector<float> object_ids;
-};
-
-// The `motion` AOV (Blender's Vector pass layout, in pixels with y up):
-// X, Y = where the point was in the previous frame minus where it is;
-// Z, W = where it is minus where it will be in the next frame.
-constexpr const char* kMotionAov = "motion";
-
-struct FilmLayout {
-  std::vector<std::string> channel_names;
-  std::vector<AovRoute> routes;
-  std::vector<CryptomatteRoute> cryptomatte;
-  int motion_channel = -1;
-  // What the film asks of each look: only its AOVs asked for are stored (look/aov_slots.h).
-  std::map<const Look*, AovRequest> look_requests;
-  int line_alpha_channel = -1, line_type_channel = -1;  // filled by the line layer after the tiles
-};
-
-// What names an object in a Cryptomatte layer: the object's name; for
-// materials the file's material, else the style that paints it.
-std::string cryptomatte_name(const std::string& layer, const RenderObject& object) {
-  const ObjectDesc& desc = *object.prepared.desc;
-  if (layer == "CryptoObject") return desc.name;
-  if (desc.material && !desc.material->name.empty()) return desc.material->name;
-  return desc.style.empty() ? std::string("default") : desc.style;
-}
-
-FilmLayout make_film_layout(const RenderScene& scene, const std::vector<std::string>& aovs) {
-  FilmLayout layout;
-  layout.channel_names = {"R", "G", "B", "A"};
-  std::map<const Look*, AovLayout> look_layouts;
-  for (const Look* look : scene.looks()) {
-    const AovLayout& aovs = look_layouts.emplace(look, AovLayout(look->aov_channels())).first->second;
-    layout.look_requests.emplace(look, AovRequest(aovs));
-  }
-  for (const std::string& name : aovs) {
-    bool found = false;
-    for (const BuiltinAovInfo& info : kBuiltinAovs) {
-      if (name != info.name) continue;
-      AovChannel channel{info.name, info.kind};
-      AovRoute route;
-      route.builtin = true;
-      route.which = info.which;
-      route.components = channel.components();
-      route.first_channel = int(layout.channel_names.size());
-      for (const std::string& channel_name : channel.channel_names()) layout.channel_names.push_back(channel_name);
-      layout.routes.push_back(route);
-      found = true;
-    }
-    if (found) continue;
-    if (name == kMotionAov) {
-      layout.motion_channel = int(layout.channel_names.size());
-      for (const char* axis : {".X", ".Y", ".Z", ".W"}) layout.channel_names.push_back(name + axis);
-      continue;
-    }
-    if (is_cryptomatte_layer(name)) {
-      CryptomatteRoute route{name, int(layout.channel_names.size()), {}};
-      for (const RenderObject& object : scene.objects()) route.object_ids.push_back(cryptomatte_id(cryptomatte_name(name, object)));
-      for (const std::string& channel_name : cryptomatte_channel_names(name)) layout.channel_names.push_back(channel_name);
-      layout.cryptomatte.push_back(std::move(route));
-      continue;
-    }
-    if (name == "lines.alpha" || name == "lines.type") {
-      (name == "lines.alpha" ? layout.line_alpha_channel : layout.line_type_channel) = int(layout.channel_names.size());
-      layout.channel_names.push_back(name);
-      continue;
-    }
-    // A look's AOV: one film channel set shared by every look that provides it.
-    const int first_channel = int(layout.channel_names.size());
-    int components = 0;
-    for (const Look* look : scene.looks()) {
-      const AovLayout& aovs = look_layouts.at(look);
-      if (!aovs.has(name)) continue;
-      const AovSlot slot = aovs.slot(name);
-      AovRoute route;
-      route.look = look;
-      route.source_offset = layout.look_requests.at(look).ask(slot);
-      route.components = slot.components;
-      route.first_channel = first_channel;
-      layout.routes.push_back(route);
-      if (components == 0) {
-        components = slot.components;
-        for (const std::string& channel_name : aovs.channels()[size_t(slot.index)].channel_names())
-          layout.channel_names.push_back(channel_name);
-      }
-    }
-  }
-  return layout;
-}
-
 struct PixelAccumulator {
   std::vector<float> sums;
   int hits = 0;
   float first_object = 0.0f;
 };
-
-}  // namespace
-
-std::vector<AovChannel> builtin_aov_channels() {
-  std::vector<AovChannel> channels;
-  for (const BuiltinAovInfo& info : kBuiltinAovs) channels.push_back({info.name, info.kind});
-  return channels;
-}
-
-std::vector<std::string> available_aov_names(const RenderScene& scene) {
-  std::vector<std::string> names;
-  for (const BuiltinAovInfo& info : kBuiltinAovs) names.push_back(info.name);
-  names.push_back(kMotionAov);
-  for (const std::string& layer : cryptomatte_layer_names()) names.push_back(layer);
-  for (const Look* look : scene.looks())
-    for (const AovChannel& channel : look->aov_channels())
-      if (std::find(names.begin(), names.end(), channel.name) == names.end()) names.push_back(channel.name);
-  for (const std::string& name : frame_pass_aov_names(scene)) names.push_back(name);
-  if (scene_has_lines(scene))
-    for (const AovChannel& channel : line_aov_channels()) names.push_back(channel.name);
-  return names;
-}
-
-void check_aov_names(const RenderScene& scene, const std::vector<std::string>& names, const SourceLocation& where) {
-  const std::vector<std::string> available = available_aov_names(scene);
-  for (const std::string& name : names) {
-    if (std::find(available.begin(), available.end(), name) != available.end()) continue;
-    std::string message = "unknown AOV '" + name + "'";
-    const std::string suggestion = closest_match(name, available);
-    if (!suggestion.empty()) message += " — did you mean '" + suggestion + "'?";
-    message += " (available:";
-    for (const std::string& candidate : available) message += " " + candidate;
-    throw_input_error(where, message + ")");
-  }
-}
-
-namespace {
 
 // The layer breakdown: `layer` alone, as if painted on bare paper.
 void keep_only_layer(LayerStack& stack, size_t layer) {
@@ -269,6 +121,40 @@ struct RaySample {
   float coverage = 0.0f;
 };
 
+// What every tile of a frame reads and nobody writes: the scene, the image,
+// the film's channels and how the rays are traced.
+struct FrameContext {
+  FrameContext(const RenderScene& scene, const RenderOptions& options, const RenderSettings& settings,
+               const Camera& camera, const FilmLayout& layout)
+      : scene(scene), options(options), settings(settings), camera(camera), layout(layout) {}
+
+  const RenderScene& scene;
+  const RenderOptions& options;
+  const RenderSettings& settings;
+  const Camera& camera;
+  const FilmLayout& layout;
+  int channel_count = 0;
+  std::vector<const AovRequest*> aovs_of_object;  // what the film asks of each object's look (no map lookup per sample)
+  bool see_through_shadows = false;
+  int packet_width = 1;       // camera rays one at a time, or in Embree packets (ray_batch.h: the same hits)
+  bool batch_lights = false;  // a batch's shadow rays are traced with it (where shadows are opaque)
+  // Painterly's broken edge measured from the silhouette lines needs them before shading.
+  std::vector<SilhouetteDistanceField> silhouettes;
+  // For `motion`: the frames before and after and their cameras at this image's size (null: none).
+  const Camera* previous_camera = nullptr;
+  const Camera* next_camera = nullptr;
+};
+
+// What one tile's worker reuses from sample to sample, and the rays it traced.
+struct TileState {
+  ShadingPoint point;
+  ShadeResult result;
+  std::vector<LightSample> lights;
+  PixelAccumulator pixel;
+  std::vector<CryptomatteRanking> rankings;  // one per Cryptomatte layer
+  uint64_t shadow_rays = 0, camera_rays = 0;
+};
+
 // Shades the surfaces along a camera ray front to back. Each covers
 // `coverage` of what reaches it: its look's LayerStack::coverage times its
 // material's alpha. Where it does not cover, the ray goes on behind it when
@@ -281,12 +167,15 @@ struct RaySample {
 // surface was shaded. With `batch`, the ray is its ray `batch_index`, whose
 // first hit (and, if the batch traced them, the lights there) it already has.
 template <typename FirstSurface, typename EverySurface>
-bool shade_along_ray(const RenderScene& scene, const Camera& camera, const Ray& ray, const RayBatch* batch,
-                     size_t batch_index, bool batch_lights, const RenderOptions& options,
-                     const Rgb& paper, ShadingPoint& point, ShadeResult& result, std::vector<LightSample>& lights,
-                     const std::vector<const AovRequest*>& aovs_of_object, bool see_through_shadows, uint64_t& shadow_rays,
-                     const std::vector<SilhouetteDistanceField>& silhouettes, RaySample& sample,
-                     FirstSurface&& on_surface, EverySurface&& on_coverage) {
+bool shade_along_ray(const FrameContext& frame, const Ray& ray, const RayBatch* batch, size_t batch_index,
+                     TileState& state, RaySample& sample, FirstSurface&& on_surface, EverySurface&& on_coverage) {
+  const RenderScene& scene = frame.scene;
+  const Camera& camera = frame.camera;
+  const RenderOptions& options = frame.options;
+  const std::vector<SilhouetteDistanceField>& silhouettes = frame.silhouettes;
+  ShadingPoint& point = state.point;
+  ShadeResult& result = state.result;
+  std::vector<LightSample>& lights = state.lights;
   sample = RaySample{};
   float transmittance = 1.0f;
   float t_near = 0.0f;
@@ -311,19 +200,19 @@ bool shade_along_ray(const RenderScene& scene, const Camera& camera, const Ray& 
     point.silhouette_pixels = std::numeric_limits<float>::infinity();
     if (!silhouettes.empty() && !silhouettes[hit.instance].empty())
       if (const std::optional<Vec2f> film = camera.project(point.P)) point.silhouette_pixels = silhouettes[hit.instance].at(*film);
-    if (first && batch_lights) {
+    if (first && frame.batch_lights) {
       const LightSample* traced = batch->lights(batch_index);
       lights.assign(traced, traced + scene.desc().lights.size());
-      shadow_rays += uint64_t(batch->shadow_rays(batch_index));
+      state.shadow_rays += uint64_t(batch->shadow_rays(batch_index));
     } else {
-      shadow_rays += sample_lights(scene, point.P, Ng_facing, lights, see_through_shadows);
+      state.shadow_rays += sample_lights(scene, point.P, Ng_facing, lights, frame.see_through_shadows);
     }
     const Look& look = *scene.objects()[hit.instance].look;
-    result.begin_aovs(aovs_of_object[hit.instance]);
+    result.begin_aovs(frame.aovs_of_object[hit.instance]);
     look.shade(point, lights, result);
     if (options.solo_layer >= 0) keep_only_layer(result.stack, size_t(options.solo_layer));
     const float coverage = clamp01(result.stack.coverage) * clamp01(point.alpha);
-    const Rgb color = composite(result.stack, paper);
+    const Rgb color = composite(result.stack, frame.settings.paper);
     sample.color += transmittance * coverage * color;
     sample.coverage += transmittance * coverage;
     on_coverage(int(hit.instance), transmittance * coverage);
@@ -431,6 +320,193 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// The tile loop, after Mitsuba 3's render_block → render_sample → ImageBlock::put:
+// render_tile walks a tile's pixels (in ray packets or one ray at a time),
+// render_sample follows one camera ray through the surfaces it meets and adds
+// what it gathers to its pixel, and put_pixel writes the finished pixel to the film.
+
+// One pass of the tile loop: each wanted pixel (all when `wanted` is empty)
+// from `samples` samples of `sampler`, and, in adaptive sampling's first
+// pass, what each pixel saw (`probes`).
+struct TilePass {
+  const PixelSampler& sampler;
+  int samples = 1;
+  std::vector<PixelProbe>* probes = nullptr;
+  const std::vector<uint8_t>& wanted;
+};
+
+// Sample `s` of pixel (x, y): the camera ray through its offset from the pixel's centre.
+Ray camera_ray(const FrameContext& frame, const PixelSampler& sampler, int x, int y, int s) {
+  const Vec2f offset = sampler.offset(x, y, s);
+  return frame.camera.generate_ray(float(x) + 0.5f + offset.x(), float(y) + 0.5f + offset.y());
+}
+
+// The AOVs of a sample's first shaded surface, added to its pixel: the
+// look's (those the film asked of it), the renderer's own and `motion`.
+void add_sample_aovs(const FrameContext& frame, const ShadingPoint& first, const ShadeResult& result, const Look& look,
+                     PixelAccumulator& pixel) {
+  const FilmLayout& layout = frame.layout;
+  for (const AovRoute& route : layout.routes) {
+    float* target = &pixel.sums[route.first_channel];
+    if (!route.builtin) {
+      if (route.look != &look) continue;
+      for (int k = 0; k < route.components; ++k) target[k] += result.aov_values[route.source_offset + k];
+      continue;
+    }
+    switch (route.which) {
+      case BuiltinAov::N: for (int k = 0; k < 3; ++k) target[k] += first.N[k]; break;
+      case BuiltinAov::P: for (int k = 0; k < 3; ++k) target[k] += first.P[k]; break;
+      case BuiltinAov::Z: target[0] += first.distance; break;
+      case BuiltinAov::uv: target[0] += first.uv.x(); target[1] += first.uv.y(); break;
+      case BuiltinAov::objectid: break;
+    }
+  }
+  if (layout.motion_channel >= 0) {
+    // Film y grows downward; Blender's and Nuke's vectors point up.
+    float* target = &pixel.sums[layout.motion_channel];
+    const std::optional<Vec2f> now = frame.camera.project(first.P);
+    const std::optional<Vec2f> before =
+        frame.previous_camera ? film_position_in(*frame.options.previous_frame, *frame.previous_camera, first) : std::nullopt;
+    const std::optional<Vec2f> after =
+        frame.next_camera ? film_position_in(*frame.options.next_frame, *frame.next_camera, first) : std::nullopt;
+    if (now && before) target[0] += before->x() - now->x(), target[1] += now->y() - before->y();
+    if (now && after) target[2] += now->x() - after->x(), target[3] += after->y() - now->y();
+  }
+}
+
+// One camera sample of a pixel: the surfaces along `ray` shaded (its first
+// hit from `batch` when given), their colour and coverage and the first
+// one's AOVs added to the tile's pixel, their Cryptomatte weights to its
+// rankings, and, for adaptive sampling, what it saw to `probe`
+// (`hitting_samples`: the pixel's samples before it that hit). Returns
+// whether it hit anything.
+bool render_sample(const FrameContext& frame, const Ray& ray, const RayBatch* batch, size_t batch_index,
+                   TileState& state, PixelProbe* probe, int hitting_samples) {
+  PixelAccumulator& pixel = state.pixel;
+  RaySample sample;
+  bool sample_hit = false;
+  const bool shaded = shade_along_ray(
+      frame, ray, batch, batch_index, state, sample,
+      [&](const ShadingPoint& first, const ShadeResult& shaded_result, const Look& look, const RayHit& hit) {
+        if (!sample_hit && probe) {
+          if (probe->object < 0 && hitting_samples == 0) {
+            probe->object = int(hit.instance);
+            probe->N = first.N;
+            probe->distance = first.distance;
+          } else if (probe->object != int(hit.instance)) {
+            probe->mixed = true;
+          }
+        }
+        sample_hit = true;
+        if (pixel.hits == 0) pixel.first_object = float(hit.instance + 1);
+        ++pixel.hits;
+        add_sample_aovs(frame, first, shaded_result, look, pixel);
+      },
+      [&](int object_index, float weight) {
+        for (size_t k = 0; k < state.rankings.size(); ++k)
+          state.rankings[k].add(frame.layout.cryptomatte[k].object_ids[size_t(object_index)], weight);
+      });
+  if (shaded) {
+    for (int c = 0; c < 3; ++c) pixel.sums[c] += sample.color[c];
+    pixel.sums[3] += sample.coverage;
+  }
+  return sample_hit;
+}
+
+// The film's part (ImageBlock::put): pixel (x, y) from the tile's
+// accumulated `samples` samples. Colour and coverage average over all
+// samples (filter weights are 1); AOVs over the samples that hit, so edges
+// keep real values.
+void put_pixel(const FrameContext& frame, TileState& state, int samples, int x, int y, ImageBuffer& film) {
+  const PixelAccumulator& pixel = state.pixel;
+  float* out = film.pixel(x, y);
+  for (int c = 0; c < 4; ++c) out[c] = pixel.sums[c] / float(samples);
+  const float hit_weight = pixel.hits > 0 ? 1.0f / float(pixel.hits) : 0.0f;
+  for (int c = 4; c < frame.channel_count; ++c) out[c] = pixel.sums[c] * hit_weight;
+  for (const AovRoute& route : frame.layout.routes)
+    if (route.builtin && route.which == BuiltinAov::objectid) out[route.first_channel] = pixel.first_object;
+  for (size_t k = 0; k < state.rankings.size(); ++k)
+    state.rankings[k].write(out + frame.layout.cryptomatte[k].first_channel, samples);
+}
+
+// One pixel: its samples, then the film. With `batch`, its samples are the
+// batch's rays from `first_ray` on, already traced to their first hits.
+void render_pixel(const FrameContext& frame, const TilePass& pass, int x, int y, TileState& state,
+                  const RayBatch* batch, size_t first_ray, ImageBuffer& film) {
+  PixelAccumulator& pixel = state.pixel;
+  pixel.sums.assign(frame.channel_count, 0.0f);
+  pixel.hits = 0;
+  pixel.first_object = 0.0f;
+  for (CryptomatteRanking& ranking : state.rankings) ranking.clear();
+  PixelProbe* probe = pass.probes ? &(*pass.probes)[size_t(y) * frame.settings.width + x] : nullptr;
+  int hitting_samples = 0;
+  for (int s = 0; s < pass.samples; ++s) {
+    const Ray ray = batch ? batch->ray(first_ray + size_t(s)) : camera_ray(frame, pass.sampler, x, y, s);
+    if (render_sample(frame, ray, batch, first_ray + size_t(s), state, probe, hitting_samples)) ++hitting_samples;
+  }
+  if (probe && hitting_samples > 0 && hitting_samples < pass.samples) probe->mixed = true;
+  state.camera_rays += uint64_t(pass.samples);
+  put_pixel(frame, state, pass.samples, x, y, film);
+}
+
+// One tile [x0, x1) × [y0, y1) of `pass`; returns false, leaving it
+// unfinished, once `stopped()` says so (the film is then dropped).
+template <typename Stopped>
+bool render_tile(const FrameContext& frame, const TilePass& pass, int x0, int y0, int x1, int y1, const Stopped& stopped,
+                 TileState& state, ImageBuffer& film) {
+  auto is_wanted = [&](int x, int y) { return pass.wanted.empty() || pass.wanted[size_t(y) * frame.settings.width + x]; };
+  if (frame.packet_width == 1) {
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x) {
+        if (stopped()) return false;
+        if (is_wanted(x, y)) render_pixel(frame, pass, x, y, state, nullptr, 0, film);
+      }
+    return true;
+  }
+  // Pixels in strips two rows high, column by column (2×N blocks), a
+  // batch's rays traced together; each pixel is the same whatever the order.
+  RayBatch batch;
+  std::vector<Eigen::Vector2i> batch_pixels;
+  auto flush = [&] {
+    batch.trace(frame.scene, frame.packet_width, frame.batch_lights);
+    for (size_t k = 0; k < batch_pixels.size(); ++k) {
+      if (stopped()) return;
+      const Eigen::Vector2i& p = batch_pixels[k];
+      render_pixel(frame, pass, p.x(), p.y(), state, &batch, k * size_t(pass.samples), film);
+    }
+    batch.clear();
+    batch_pixels.clear();
+  };
+  for (int y = y0; y < y1; y += 2)
+    for (int x = x0; x < x1; ++x)
+      for (int row = y; row < std::min(y + 2, y1); ++row) {
+        if (!is_wanted(x, row)) continue;
+        for (int s = 0; s < pass.samples; ++s) batch.add(camera_ray(frame, pass.sampler, x, row, s));
+        batch_pixels.push_back(Eigen::Vector2i(x, row));
+        if (batch.size() >= kRaysPerBatch) {
+          flush();
+          if (stopped()) return false;
+        }
+      }
+  flush();
+  return !stopped();
+}
+
+// Every tile of `pass`, in parallel; adds the rays traced to the counts.
+void render_pass(const FrameContext& frame, const TilePass& pass, int pass_index, int passes, ImageBuffer& film,
+                 std::atomic<uint64_t>& camera_rays, std::atomic<uint64_t>& shadow_rays) {
+  for_each_tile(
+      frame.settings, frame.options,
+      [&](int x0, int y0, int x1, int y1, const auto& stopped) {
+        TileState state;
+        state.rankings.resize(frame.layout.cryptomatte.size());
+        if (!render_tile(frame, pass, x0, y0, x1, y1, stopped, state, film)) return;
+        camera_rays += state.camera_rays;
+        shadow_rays += state.shadow_rays;
+      },
+      pass_index, passes);
+}
+
 }  // namespace
 
 ImageBuffer render_image(const RenderScene& scene, const RenderOptions& options, RenderStats* stats) {
@@ -457,177 +533,31 @@ ImageBuffer render_image(const RenderScene& scene, const RenderOptions& options,
   }
   ImageBuffer film(settings.width, settings.height, layout.channel_names, take_film_storage());
   const PixelSampler sampler(settings.spp, settings.seed, options.frame, settings.filter, settings.filter_radius);
-  std::atomic<uint64_t> camera_rays{0}, shadow_rays{0};
-  const int channel_count = film.channel_count();
   // The cameras of the frames before and after, at this image's size (for `motion`).
   std::optional<ImageSettings> previous_image, next_image;
   if (layout.motion_channel >= 0 && options.previous_frame) previous_image = image_settings(*options.previous_frame, options);
   if (layout.motion_channel >= 0 && options.next_frame) next_image = image_settings(*options.next_frame, options);
-  const bool see_through_shadows = has_see_through_materials(scene);
-  std::vector<const AovRequest*> aovs_of_object;  // what the film asks of each object's look (no map lookup per sample)
-  for (const RenderObject& object : scene.objects()) aovs_of_object.push_back(&layout.look_requests.at(object.look));
-  // Painterly's broken edge measured from the silhouette lines needs them before shading.
-  const std::vector<SilhouetteDistanceField> silhouettes = silhouette_distance_fields(scene, camera, options.threads);
+  FrameContext frame(scene, options, settings, camera, layout);
+  frame.channel_count = film.channel_count();
+  for (const RenderObject& object : scene.objects()) frame.aovs_of_object.push_back(&layout.look_requests.at(object.look));
+  frame.see_through_shadows = has_see_through_materials(scene);
+  frame.packet_width = ray_packet_width(scene, options);
+  frame.batch_lights = !frame.see_through_shadows;
+  frame.silhouettes = silhouette_distance_fields(scene, camera, options.threads);
+  if (previous_image) frame.previous_camera = &previous_image->camera(*options.previous_frame);
+  if (next_image) frame.next_camera = &next_image->camera(*options.next_frame);
 
-  // Camera rays one at a time, or in Embree packets (ray_batch.h: the same hits).
-  const int packet_width = ray_packet_width(scene, options);
-  // A batch's shadow rays are traced with it where shadows are opaque.
-  const bool batch_lights = !see_through_shadows;
-  auto camera_ray = [&](const PixelSampler& pixel_sampler, int x, int y, int s) {
-    const Vec2f offset = pixel_sampler.offset(x, y, s);
-    return camera.generate_ray(float(x) + 0.5f + offset.x(), float(y) + 0.5f + offset.y());
-  };
-
-  // One pixel from `samples` samples of `pixel_sampler`, written to the film
-  // (and what it saw to `probe`, for adaptive sampling's first pass).
-  struct TileState {
-    ShadingPoint point;
-    ShadeResult result;
-    std::vector<LightSample> lights;
-    PixelAccumulator pixel;
-    std::vector<CryptomatteRanking> rankings;
-    uint64_t shadow_rays = 0, camera_rays = 0;
-  };
-  // With `batch`, the pixel's samples are its rays from `first_ray` on, already traced to their first hits.
-  auto render_pixel = [&](int x, int y, const PixelSampler& pixel_sampler, int samples, TileState& state,
-                          PixelProbe* probe, const RayBatch* batch, size_t first_ray) {
-    PixelAccumulator& pixel = state.pixel;
-    std::vector<CryptomatteRanking>& rankings = state.rankings;
-    pixel.sums.assign(channel_count, 0.0f);
-    pixel.hits = 0;
-    pixel.first_object = 0.0f;
-    for (CryptomatteRanking& ranking : rankings) ranking.clear();
-    int hitting_samples = 0;
-    for (int s = 0; s < samples; ++s) {
-      const Ray ray = batch ? batch->ray(first_ray + size_t(s)) : camera_ray(pixel_sampler, x, y, s);
-      RaySample sample;
-      bool sample_hit = false;
-      const bool shaded = shade_along_ray(
-          scene, camera, ray, batch, first_ray + size_t(s), batch_lights, options, settings.paper, state.point, state.result, state.lights, aovs_of_object,
-          see_through_shadows, state.shadow_rays, silhouettes, sample,
-          [&](const ShadingPoint& first, const ShadeResult& shaded_result, const Look& look, const RayHit& hit) {
-            if (!sample_hit && probe) {
-              if (probe->object < 0 && hitting_samples == 0) {
-                probe->object = int(hit.instance);
-                probe->N = first.N;
-                probe->distance = first.distance;
-              } else if (probe->object != int(hit.instance)) {
-                probe->mixed = true;
-              }
-            }
-            sample_hit = true;
-            if (pixel.hits == 0) pixel.first_object = float(hit.instance + 1);
-            ++pixel.hits;
-            for (const AovRoute& route : layout.routes) {
-              float* target = &pixel.sums[route.first_channel];
-              if (!route.builtin) {
-                if (route.look != &look) continue;
-                for (int k = 0; k < route.components; ++k) target[k] += shaded_result.aov_values[route.source_offset + k];
-                continue;
-              }
-              switch (route.which) {
-                case BuiltinAov::N: for (int k = 0; k < 3; ++k) target[k] += first.N[k]; break;
-                case BuiltinAov::P: for (int k = 0; k < 3; ++k) target[k] += first.P[k]; break;
-                case BuiltinAov::Z: target[0] += first.distance; break;
-                case BuiltinAov::uv: target[0] += first.uv.x(); target[1] += first.uv.y(); break;
-                case BuiltinAov::objectid: break;
-              }
-            }
-            if (layout.motion_channel >= 0) {
-              // Film y grows downward; Blender's and Nuke's vectors point up.
-              float* target = &pixel.sums[layout.motion_channel];
-              const std::optional<Vec2f> now = camera.project(first.P);
-              const std::optional<Vec2f> before =
-                  previous_image ? film_position_in(*options.previous_frame, previous_image->camera(*options.previous_frame), first)
-                                 : std::nullopt;
-              const std::optional<Vec2f> after =
-                  next_image ? film_position_in(*options.next_frame, next_image->camera(*options.next_frame), first)
-                             : std::nullopt;
-              if (now && before) target[0] += before->x() - now->x(), target[1] += now->y() - before->y();
-              if (now && after) target[2] += now->x() - after->x(), target[3] += after->y() - now->y();
-            }
-          },
-          [&](int object_index, float weight) {
-            for (size_t k = 0; k < rankings.size(); ++k)
-              rankings[k].add(layout.cryptomatte[k].object_ids[size_t(object_index)], weight);
-          });
-      if (sample_hit) ++hitting_samples;
-      if (!shaded) continue;
-      for (int c = 0; c < 3; ++c) pixel.sums[c] += sample.color[c];
-      pixel.sums[3] += sample.coverage;
-    }
-    if (probe && hitting_samples > 0 && hitting_samples < samples) probe->mixed = true;
-    state.camera_rays += uint64_t(samples);
-    // Colour and coverage average over all samples (filter weights are 1);
-    // AOVs average over the samples that hit, so edges keep real values.
-    float* out = film.pixel(x, y);
-    for (int c = 0; c < 4; ++c) out[c] = pixel.sums[c] / float(samples);
-    const float hit_weight = pixel.hits > 0 ? 1.0f / float(pixel.hits) : 0.0f;
-    for (int c = 4; c < channel_count; ++c) out[c] = pixel.sums[c] * hit_weight;
-    for (const AovRoute& route : layout.routes)
-      if (route.builtin && route.which == BuiltinAov::objectid) out[route.first_channel] = pixel.first_object;
-    for (size_t k = 0; k < rankings.size(); ++k)
-      rankings[k].write(out + layout.cryptomatte[k].first_channel, samples);
-  };
-  // Every pixel `wanted` says (all when it is empty), each from `samples` samples.
-  auto render_pass = [&](const PixelSampler& pixel_sampler, int samples, std::vector<PixelProbe>* probes,
-                         const std::vector<uint8_t>& wanted, int pass, int passes) {
-    for_each_tile(
-        settings, options,
-        [&](int x0, int y0, int x1, int y1, const auto& stopped) {
-          TileState state;
-          state.rankings.resize(layout.cryptomatte.size());
-          auto is_wanted = [&](int x, int y) { return wanted.empty() || wanted[size_t(y) * settings.width + x]; };
-          auto pixel_probe = [&](int x, int y) { return probes ? &(*probes)[size_t(y) * settings.width + x] : nullptr; };
-          if (packet_width == 1) {
-            for (int y = y0; y < y1; ++y)
-              for (int x = x0; x < x1; ++x) {
-                if (stopped()) return;  // the film is dropped: render_image throws RenderCancelled
-                if (is_wanted(x, y)) render_pixel(x, y, pixel_sampler, samples, state, pixel_probe(x, y), nullptr, 0);
-              }
-          } else {
-            // Pixels in strips two rows high, column by column (2×N blocks), a
-            // batch's rays traced together; each pixel is the same whatever the order.
-            RayBatch batch;
-            std::vector<Eigen::Vector2i> batch_pixels;
-            auto flush = [&] {
-              batch.trace(scene, packet_width, batch_lights);
-              for (size_t k = 0; k < batch_pixels.size(); ++k) {
-                if (stopped()) return;
-                const Eigen::Vector2i& p = batch_pixels[k];
-                render_pixel(p.x(), p.y(), pixel_sampler, samples, state, pixel_probe(p.x(), p.y()), &batch,
-                             k * size_t(samples));
-              }
-              batch.clear();
-              batch_pixels.clear();
-            };
-            for (int y = y0; y < y1; y += 2)
-              for (int x = x0; x < x1; ++x)
-                for (int row = y; row < std::min(y + 2, y1); ++row) {
-                  if (!is_wanted(x, row)) continue;
-                  for (int s = 0; s < samples; ++s) batch.add(camera_ray(pixel_sampler, x, row, s));
-                  batch_pixels.push_back(Eigen::Vector2i(x, row));
-                  if (batch.size() >= kRaysPerBatch) {
-                    flush();
-                    if (stopped()) return;
-                  }
-                }
-            flush();
-            if (stopped()) return;
-          }
-          camera_rays += state.camera_rays;
-          shadow_rays += state.shadow_rays;
-        },
-        pass, passes);
-  };
+  std::atomic<uint64_t> camera_rays{0}, shadow_rays{0};
   const int first_spp = first_pass_spp(settings);
   if (first_spp == settings.spp) {
-    render_pass(sampler, settings.spp, nullptr, {}, 0, 1);
+    render_pass(frame, TilePass{sampler, settings.spp, nullptr, {}}, 0, 1, film, camera_rays, shadow_rays);
   } else {
+    // Adaptive sampling: a first pass of a few samples everywhere, then every sample where it disagrees.
     const PixelSampler first_sampler(first_spp, settings.seed, options.frame, settings.filter, settings.filter_radius);
     std::vector<PixelProbe> probes(size_t(settings.width) * settings.height);
-    render_pass(first_sampler, first_spp, &probes, {}, 0, 2);
-    render_pass(sampler, settings.spp, nullptr, pixels_to_refine(film, probes, settings.adaptive_threshold), 1, 2);
+    render_pass(frame, TilePass{first_sampler, first_spp, &probes, {}}, 0, 2, film, camera_rays, shadow_rays);
+    const std::vector<uint8_t> refine = pixels_to_refine(film, probes, settings.adaptive_threshold);
+    render_pass(frame, TilePass{sampler, settings.spp, nullptr, refine}, 1, 2, film, camera_rays, shadow_rays);
   }
 
   ImageBuffer finished = finish_frame(std::move(film), plan, asked_channels);

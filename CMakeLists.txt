@@ -68,7 +68,7 @@ add_custom_command(OUTPUT ${LIMNER_WEB_ASSETS_CPP}
 # the modules and packages it uses (cmake/modules.cmake; the test
 # IncludeGraph.EachModuleLibraryDeclaresTheModulesItIncludes keeps MODULES true).
 include(cmake/modules.cmake)
-limner_module(core PACKAGES Eigen3::Eigen nlohmann_json::nlohmann_json)
+limner_module(core PACKAGES Eigen3::Eigen nlohmann_json::nlohmann_json TBB::tbb)
 limner_module(io MODULES core PACKAGES OpenEXR::OpenEXR PNG::PNG JPEG::JPEG TIFF::TIFF PkgConfig::OCIO)
 limner_module(geometry MODULES core PACKAGES OpenSubdiv::osdCPU TBB::tbb)
 limner_module(texture MODULES geometry io core PACKAGES TBB::tbb)

@@ -10,8 +10,6 @@
 // counts and the peak resident memory (getrusage ru_maxrss).
 #include "bench_timing.h"
 #include "look/surface_preparation.h"
-#include "render/embree_mesh_cache.h"
-#include "render/render_mesh_cache.h"
 #include "render/renderer.h"
 #include "scene/scene_loader.h"
 
@@ -40,9 +38,9 @@ void bench_turntable() {
   const std::vector<std::string> overrides = {"render.width=480", "render.height=360", "render.spp=1"};
   const std::shared_ptr<JsonDocument> base = read_scene_document(file);
   const Animation animation = read_scene_animation(*base, overrides);
-  clear_surface_cache();
-  clear_render_mesh_cache();
-  clear_embree_mesh_cache();
+  PreparationCache cache;  // one for the sequence, as `limner render` has
+  RenderSceneOptions scene_options;
+  scene_options.cache = &cache;
 
   std::vector<FrameTime> times;
   for (int frame = animation.first_frame; frame < animation.first_frame + 48; ++frame) {
@@ -51,7 +49,8 @@ void bench_turntable() {
     const SceneDesc scene = load_scene_document(std::make_shared<JsonDocument>(*base), overrides, double(frame));
     time.load = seconds_since(start);
     start = std::chrono::steady_clock::now();
-    const RenderScene render_scene(scene);
+    cache.begin_render();
+    const RenderScene render_scene(scene, scene_options);
     time.prepare = seconds_since(start);
     RenderOptions options;
     options.frame = animation.sample_frame(frame);
@@ -72,9 +71,12 @@ void bench_turntable() {
   }
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
-  const SurfaceCacheStats surfaces = surface_cache_stats();
-  uint64_t subdivisions = 0;
-  for (const RenderMeshCacheEntry& entry : render_mesh_cache_stats()) subdivisions += entry.subdivisions;
+  uint64_t subdivisions = 0, surfaces = 0, surface_hits = 0, textures = 0;
+  for (const PreparationKindStats& kind : cache.stats()) {
+    if (kind.kind == "subdivision") subdivisions = kind.builds;
+    if (kind.kind == "surface") surfaces = kind.builds, surface_hits = kind.hits;
+    if (kind.kind == "lic textures") textures = kind.builds;
+  }
 
   std::printf("animation: turntable-watercolor, 48 frames, 480x360, 1 spp, %d threads\n", tbb::info::default_concurrency());
   std::printf("  first frame:          %8.1f ms  (load %.1f, prepare %.1f, render %.1f)\n", first.total() * 1e3,
@@ -82,9 +84,9 @@ void bench_turntable() {
   std::printf("  frames 2-48, mean:    %8.1f ms  (load %.1f, prepare %.1f, render %.1f); slowest %.1f ms\n",
               mean.total() * 1e3, mean.load * 1e3, mean.prepare * 1e3, mean.render * 1e3, slowest * 1e3);
   std::printf("  first / mean of rest: %8.2f\n", first.total() / mean.total());
-  std::printf("  preparation: %llu subdivision(s), %llu surface(s) prepared, %llu reused, %llu LIC textures built\n",
-              (unsigned long long)subdivisions, (unsigned long long)surfaces.surface_misses,
-              (unsigned long long)surfaces.surface_hits, (unsigned long long)surfaces.textures_built);
+  std::printf("  preparation: %llu subdivision(s), %llu surface(s) prepared, %llu reused, %llu LIC texture set(s) built\n",
+              (unsigned long long)subdivisions, (unsigned long long)surfaces, (unsigned long long)surface_hits,
+              (unsigned long long)textures);
   std::printf("  peak memory (ru_maxrss): %.1f MiB\n", double(usage.ru_maxrss) / 1024.0);
 }
 

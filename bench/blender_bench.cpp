@@ -14,8 +14,6 @@
 // Without Blender the comparison is skipped. Speed is measured here, never asserted in tests.
 #include "bench_timing.h"
 #include "look/surface_preparation.h"
-#include "render/embree_mesh_cache.h"
-#include "render/render_mesh_cache.h"
 #include "render/renderer.h"
 #include "scene/builtin_meshes.h"
 #include "scene/scene_loader.h"
@@ -130,9 +128,13 @@ int main() {
     "styles": {"wash": {"look": "watercolor"}}})";
   const SceneDesc scene = load_scene_file(folder / "scene.json", {});
   double prepare = 0.0;
+  PreparationCache cache;  // kept between the runs, as `limner render` keeps it between frames
+  RenderSceneOptions options;
+  options.cache = &cache;
   auto render = [&] {
     const auto start = bench::Clock::now();
-    const RenderScene render_scene(scene);
+    cache.begin_render();
+    const RenderScene render_scene(scene, options);
     prepare = bench::seconds_since(start);
     render_image(render_scene, RenderOptions{});
   };
@@ -142,9 +144,7 @@ int main() {
   const double cold = bench::median_seconds(
       3,
       [&] {
-        clear_surface_cache();
-        clear_render_mesh_cache();
-        clear_embree_mesh_cache();
+        cache.forget();
         render();
         cold_prepare = prepare;
       },

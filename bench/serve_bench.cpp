@@ -30,8 +30,6 @@
 // what an edit costs beyond the pixels. Target: first image <= 100 ms.
 #include "bench_timing.h"
 #include "look/surface_preparation.h"
-#include "render/embree_mesh_cache.h"
-#include "render/render_mesh_cache.h"
 #include "render/render_scene.h"
 #include "render/renderer.h"
 #include "scene/scene_loader.h"
@@ -168,11 +166,8 @@ int main(int argc, char** argv) {
       Latency warmup;
       if (i == 0) target = &warmup;  // the first edit of a kind warms its caches
       if (edit.cold && i % 2 == 0) target = &warmup;  // level 3: only the level-4 edits are reported
-      if (edit.empty_bvh_cache || edit.cold) clear_embree_mesh_cache();
-      if (edit.cold) {
-        clear_render_mesh_cache();
-        clear_surface_cache();
-      }
+      if (edit.cold) session.preparation_cache().forget();
+      else if (edit.empty_bvh_cache) session.preparation_cache().forget("bvh");
       if (!measure_edit(client, document, *target)) return 1;
     }
     std::printf("  %-20s %18.1f / %6.1f %10.1f %21.1f / %7.1f\n", edit.name, median(latency.first),

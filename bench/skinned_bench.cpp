@@ -16,8 +16,6 @@
 #include "../tests/support/skinned_tube.h"
 #include "bench_timing.h"
 #include "look/surface_preparation.h"
-#include "render/embree_mesh_cache.h"
-#include "render/render_mesh_cache.h"
 #include "render/renderer.h"
 #include "scene/scene_loader.h"
 
@@ -50,10 +48,9 @@ Times run(const std::filesystem::path& file) {
   const std::vector<std::string> overrides = {"render.width=480", "render.height=360", "render.spp=1",
                                               "camera={\"position\": [3, 2.5, 6], \"look_at\": [0, 2, 0]}"};
   const std::shared_ptr<JsonDocument> base = read_scene_document(file);
-  clear_surface_cache();
-  clear_render_mesh_cache();
-  clear_embree_mesh_cache();
+  PreparationCache cache;  // one for the sequence, as `limner render` has
   RenderSceneOptions scene_options;
+  scene_options.cache = &cache;
   scene_options.look_override = "watercolor";
   Times times;
   for (int frame = 1; frame <= kFrames; ++frame) {
@@ -61,6 +58,7 @@ Times run(const std::filesystem::path& file) {
     const SceneDesc scene = load_scene_document(std::make_shared<JsonDocument>(*base), overrides, double(frame));
     const double load = seconds_since(start);
     start = bench::Clock::now();
+    cache.begin_render();
     const RenderScene render_scene(scene, scene_options);
     const double prepare = seconds_since(start);
     start = bench::Clock::now();

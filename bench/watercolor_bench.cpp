@@ -24,8 +24,6 @@
 #include "look/object_size.h"
 #include "look/surface_preparation.h"
 #include "look/watercolor_look.h"
-#include "render/embree_mesh_cache.h"
-#include "render/render_mesh_cache.h"
 #include "render/renderer.h"
 #include "scene/builtin_meshes.h"
 #include "scene/scene_loader.h"
@@ -65,7 +63,6 @@ void print_preparation_steps(const TriangleMesh& control, int level, const Water
   const double orientation = seconds([&] {
     orient_direction_field(subdivided.mesh, adjacency, c.d1, c.normals, c.k1, c.k2, look.parameters().orientation);
   });
-  clear_surface_cache();
   const auto surface = prepare_surface(control, level, look.parameters().orientation);
   const std::vector<LicTextureKey> keys = texture_keys(look, control);
   const double streamlines = seconds([&] {
@@ -102,9 +99,6 @@ void bench_preparation(const char* label, const SceneDesc& scene, int runs) {
   const double whole = median_seconds(
       runs,
       [&] {
-        clear_surface_cache();
-        clear_render_mesh_cache();
-        clear_embree_mesh_cache();
         const RenderScene render_scene(scene);
         triangles = render_scene.objects()[0].prepared.render_mesh->triangle_count();
       },

@@ -1,10 +1,11 @@
 // `limner render`: one image, a frame sequence, a farm task's chunk of one,
 // or a video. Every frame is loaded from a copy of the scene document with
 // the animation evaluated at that frame, built into a RenderScene (the
-// view-independent preparation of its meshes comes from process-wide caches
-// after the first frame), rendered and written atomically.
+// view-independent preparation of its meshes comes from the command's one
+// PreparationCache after the first frame), rendered and written atomically.
 #include "app/commands.h"
 #include "app/interrupt.h"
+#include "app/preparation_stats.h"
 #include "app/render_arguments.h"
 #include "app/whole_number_option.h"
 
@@ -17,8 +18,6 @@
 #include "io/video_encoder.h"
 #include "lines/svg_document.h"
 #include "look/look_name_check.h"
-#include "look/surface_preparation.h"
-#include "render/render_mesh_cache.h"
 #include "render/renderer.h"
 #include "render/scene_lines.h"
 #include "render/shot.h"
@@ -73,24 +72,23 @@ std::optional<long long> chunk_index(const RenderArguments& arguments, SourceLoc
   return std::nullopt;
 }
 
-// Where the time of a sequence went, and how often its meshes were prepared.
+// Where the time of a sequence went, and what its preparation cache did.
 struct SequenceStats {
   int rendered = 0;
   int skipped = 0;
   double load = 0.0, prepare = 0.0, render = 0.0, write = 0.0, encode = 0.0;
-  std::map<const TriangleMesh*, std::string> mesh_sources;  // control mesh → its source, as the scene names it
-  std::map<const TriangleMesh*, int> frames_using;          // control mesh → frames it was rendered in
+  // (the mesh's source as the scene names it, its name, the level it was traced at) → frames
+  std::map<std::tuple<std::string, std::string, int>, int> frames_at_level;
 
-  void count_meshes(const SceneDesc& scene) {
-    std::set<const TriangleMesh*> in_frame;
-    for (const ObjectDesc& object : scene.objects) {
-      mesh_sources.emplace(object.mesh.get(), object.mesh_source);
-      in_frame.insert(object.mesh.get());
-    }
-    for (const TriangleMesh* mesh : in_frame) ++frames_using[mesh];
+  void count_meshes(const SceneDesc& scene, const std::vector<int>& levels) {
+    std::set<std::tuple<std::string, std::string, int>> in_frame;
+    for (size_t i = 0; i < scene.objects.size(); ++i)
+      if (scene.objects[i].mesh)
+        in_frame.insert({scene.objects[i].mesh_source, scene.objects[i].mesh->name, levels.at(i)});
+    for (const auto& mesh : in_frame) ++frames_at_level[mesh];
   }
 
-  void print(std::ostream& out, double total_seconds) const {
+  void print(std::ostream& out, double total_seconds, const PreparationCache& cache) const {
     out << "limner: stats: " << rendered << (rendered == 1 ? " frame" : " frames") << " rendered, " << skipped
         << " skipped, " << format_duration(total_seconds) << " in all\n";
     out << "  time: load " << format_duration(load) << " (scene read and animated), prepare " << format_duration(prepare)
@@ -98,18 +96,10 @@ struct SequenceStats {
         << ", write " << format_duration(write);
     if (encode > 0.0) out << ", encode " << format_duration(encode);
     out << "\n";
-    for (const RenderMeshCacheEntry& entry : render_mesh_cache_stats()) {
-      const auto source = mesh_sources.find(entry.control);
-      if (source == mesh_sources.end()) continue;
-      const auto frames = frames_using.find(entry.control);
-      out << "  mesh " << source->second << " (" << entry.name << "), subdivision level " << entry.level << ": ";
-      if (entry.level == 0) out << "used as given";
-      else out << "subdivided " << entry.subdivisions << (entry.subdivisions == 1 ? " time" : " times");
-      out << ", in " << (frames == frames_using.end() ? 0 : frames->second) << " of " << rendered << " frames\n";
-    }
-    const SurfaceCacheStats surfaces = surface_cache_stats();
-    out << "  surface preparation (curvature, direction fields, LIC textures): " << surfaces.surface_misses
-        << " prepared, " << surfaces.surface_hits << " reused; " << surfaces.textures_built << " LIC textures built\n";
+    for (const auto& [mesh, frames] : frames_at_level)
+      out << "  mesh " << std::get<0>(mesh) << " (" << std::get<1>(mesh) << "), subdivision level " << std::get<2>(mesh)
+          << ": in " << frames << " of " << rendered << " frames\n";
+    print_preparation_stats(out, cache);
   }
 };
 
@@ -231,8 +221,10 @@ int run_render(const RenderArguments& arguments, const std::string& svg, const s
           : OutputColorspace::find(arguments.output_colorspace, "",
                                    SourceLocation{"--output-colorspace " + arguments.output_colorspace});
 
+  // One for the whole sequence: frame 2 reuses what frame 1 imported and prepared.
+  PreparationCache cache;
   Shot shot(arguments.scene.scene.empty() ? demo_scene_document() : read_scene_document(arguments.scene.scene),
-            overrides);
+            overrides, &cache);
   const Animation& animation = shot.animation();
 
   std::vector<int> frames;
@@ -291,6 +283,7 @@ int run_render(const RenderArguments& arguments, const std::string& svg, const s
                             int64_t(to_render.size()) * FrameProgress::kUnitsPerFrame, label);
   RenderSceneOptions scene_options;
   scene_options.look_override = arguments.look;
+  scene_options.cache = &cache;
 
   bool aovs_checked = false;
   std::set<std::string> warned;  // warning kinds printed
@@ -306,10 +299,11 @@ int run_render(const RenderArguments& arguments, const std::string& svg, const s
       const SceneDesc scene = shot.load_frame(frame);
       stats.load += seconds_since(start);
       if (!arguments.quiet) print_scene_warnings(scene, warned);
-      stats.count_meshes(scene);
 
       start = std::chrono::steady_clock::now();
+      cache.begin_render();
       const RenderScene render_scene(scene, scene_options);
+      stats.count_meshes(scene, render_scene.levels());
       if (!aovs_checked) {
         check_aov_names(render_scene, aovs, SourceLocation{"--aov " + arguments.aovs});
         if ((svg_only || svg_pattern) && !scene_has_lines(render_scene))
@@ -406,7 +400,7 @@ int run_render(const RenderArguments& arguments, const std::string& svg, const s
   if (!arguments.quiet && stats.skipped > 0)
     std::cerr << "limner: skipped " << stats.skipped << (stats.skipped == 1 ? " frame" : " frames")
               << " already written (--skip-existing)\n";
-  if (arguments.stats) stats.print(std::cerr, seconds_since(job_start));
+  if (arguments.stats) stats.print(std::cerr, seconds_since(job_start), cache);
   return 0;
 }
 
@@ -450,7 +444,9 @@ std::function<int()> add_render_command(CLI::App& app) {
       ->type_name("I")
       ->check(whole_number(0, std::numeric_limits<long long>::max()));
   command->add_flag("--stats", arguments->stats,
-                    "Report where the time went (load, prepare, render, write) and how often each mesh was prepared.");
+                    "Report where the time went (load, prepare, render, write) and, per kind of preparation (imports,\n"
+                    "subdivision, bvh, surfaces, media noise, brushes), the cache's entries, bytes, hits, misses,\n"
+                    "builds, time building and evictions (to stderr, after the render).");
   command->add_flag("-q,--quiet", arguments->quiet, "Print nothing but errors.");
   command->add_option("--progress", arguments->progress,
                       "auto (a bar on a terminal, ALF_PROGRESS lines when stdout is not a terminal), bar, alf, none.")

@@ -5,6 +5,7 @@
 
 #include "core/check.h"
 #include "core/parameters.h"
+#include "core/preparation_cache.h"
 #include "geometry/refined_surface.h"
 #include "look/aov_slots.h"
 #include "look/layer_effects.h"
@@ -73,6 +74,11 @@ struct PreparedObject {
   // render_mesh (the one the paint is laid on), shared with the renderer;
   // null for an object made without one (then a look refines render_mesh as given).
   std::shared_ptr<const RefinedSurface> paint_surface;
+  // Where the looks find and keep what they prepare for it (the render's
+  // cache, core/preparation_cache.h), and the content key of paint_surface
+  // there; null: prepared for this object alone.
+  PreparationCache* cache = nullptr;
+  ContentKey paint_key;
   // The mesh the paint is laid on: the rest mesh of a deforming object, else the traced one.
   const TriangleMesh& paint_mesh() const { return rest_render_mesh ? *rest_render_mesh : *render_mesh; }
 };
@@ -118,6 +124,7 @@ class Look {
 // Everything a look factory may need besides its own parameters.
 struct LookContext {
   const SceneDesc* scene = nullptr;
+  PreparationCache* cache = nullptr;  // where brush images are kept; null: read for this look alone
 };
 
 // Creates the look named `look` from its style parameters; calls

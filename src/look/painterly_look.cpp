@@ -134,7 +134,7 @@ float PainterlyLook::silhouette_reach_pixels() const {
 }
 
 std::unique_ptr<Look> create_painterly_look(const Parameters& params, const LookContext& context) {
-  return std::make_unique<PainterlyLook>(read_painterly_parameters(params, context.scene));
+  return std::make_unique<PainterlyLook>(read_painterly_parameters(params, context.scene, context.cache));
 }
 
 }  // namespace limner

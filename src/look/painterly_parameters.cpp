@@ -301,12 +301,13 @@ StrokeJitter read_jitter(const Parameters& params) {
   return j;
 }
 
-std::vector<std::shared_ptr<const BrushImage>> read_brushes(const Parameters& params, const std::string& key) {
+std::vector<std::shared_ptr<const BrushImage>> read_brushes(const Parameters& params, const std::string& key,
+                                                          PreparationCache* cache) {
   const std::filesystem::path directory = params.document() ? params.document()->directory() : std::filesystem::path();
   std::vector<std::shared_ptr<const BrushImage>> brushes;
   if (!params.has(key)) {
     params.accept(key);
-    for (const std::string& name : default_brushes()) brushes.push_back(find_brush(name, directory, params.location()));
+    for (const std::string& name : default_brushes()) brushes.push_back(find_brush(name, directory, params.location(), cache));
     return brushes;
   }
   const Json& value = params.get_json(key);
@@ -320,16 +321,16 @@ std::vector<std::shared_ptr<const BrushImage>> read_brushes(const Parameters& pa
     const std::string reference = value[i].get<std::string>();
     // Checked so that the preview server can confine brush files to the scene's folder.
     if (reference.rfind("builtin:", 0) != 0) params.document()->resolve_file(reference, where);
-    brushes.push_back(find_brush(reference, directory, where));
+    brushes.push_back(find_brush(reference, directory, where, cache));
   }
   return brushes;
 }
 
-StrokeParameters read_strokes(const Parameters& params) {
+StrokeParameters read_strokes(const Parameters& params, PreparationCache* cache) {
   StrokeParameters p;
   const ParameterTable& keys = strokes_table();
   p.layers = read_int(params, keys["layers"]);
-  p.brushes = read_brushes(params, "brushes");
+  p.brushes = read_brushes(params, "brushes", cache);
   p.opacity = read_float(params, keys["opacity"]);
   p.size = read_float(params, keys["size"]);
   p.rotate_degrees = read_float(params, keys["rotate"]);
@@ -401,7 +402,7 @@ Rgb painterly_shadow_color_of(const Rgb& base_color) { return base_color * 0.3f 
 
 Rgb painterly_underpainting_color_of(const Rgb& base_color) { return 0.55f * base_color; }
 
-PainterlyParameters read_painterly_parameters(const Parameters& params, const SceneDesc* scene) {
+PainterlyParameters read_painterly_parameters(const Parameters& params, const SceneDesc* scene, PreparationCache* cache) {
   PainterlyParameters p;
   p.where = params.location();
   p.from_material.base = !params.has("base_color");
@@ -424,10 +425,10 @@ PainterlyParameters read_painterly_parameters(const Parameters& params, const Sc
   }
   if (auto outline = params.optional_child("outline")) p.outline = read_outline(*outline);
   if (auto strokes = params.optional_child("strokes")) {
-    p.strokes = read_strokes(*strokes);
+    p.strokes = read_strokes(*strokes, cache);
   } else {
     const Parameters empty;
-    p.strokes = read_strokes(empty);
+    p.strokes = read_strokes(empty, cache);
   }
   if (auto depth_cue = params.optional_child("depth_cue")) p.depth_cue = read_depth_cue(*depth_cue, p.strokes.layers, scene);
   if (auto bump = params.optional_child("bump")) p.bump = read_bump(*bump);

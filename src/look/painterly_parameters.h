@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "core/parameter_table.h"
 #include "core/parameters.h"
+#include "core/preparation_cache.h"
 #include "geometry/uv_projection.h"
 #include "look/layer_stack.h"
 #include "pigment/paint.h"
@@ -139,7 +140,9 @@ struct PainterlyParameters {
 // Reads every key (and calls finish() on each nested object; the caller
 // finishes the top level). Brushes are loaded here, relative to the scene
 // file's folder; `scene` (may be null) provides the scene's `paints`.
-PainterlyParameters read_painterly_parameters(const Parameters& params, const SceneDesc* scene);
+// Brush images are kept in `cache` (kind "brush") when it is not null.
+PainterlyParameters read_painterly_parameters(const Parameters& params, const SceneDesc* scene,
+                                              PreparationCache* cache = nullptr);
 
 // Half the diagonal of the world-space bounds of every object of `scene`
 // (1 without objects): what relative depth-cue distances are fractions of.

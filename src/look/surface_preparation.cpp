@@ -1,17 +1,14 @@
 // Per-mesh, view-independent preparation of the watercolor look (Lum & Ma
-// 2001, §4) and its process-wide cache; see surface_preparation.h.
+// 2001, §4), kept in the render's cache; see surface_preparation.h.
 #include "look/surface_preparation.h"
 
 #include "core/check.h"
-#include "core/idle_eviction.h"
 #include "core/random.h"
 
 #include <oneapi/tbb/collaborative_call_once.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
-#include <atomic>
-#include <cstring>
 #include <optional>
 #include <tuple>
 
@@ -25,6 +22,12 @@ bool LicTextureKey::operator<(const LicTextureKey& other) const {
   return tied(*this) < tied(other);
 }
 
+void LicTextureKey::add_to(ContentHasher& hasher) const {
+  hasher.add(uint64_t(follow)).add(double(noise.noise_scale)).add(uint64_t(noise.octaves)).add(uint64_t(noise.seed));
+  hasher.add(double(before.gain)).add(double(before.bias));
+  hasher.add(double(lic.length)).add(double(lic.step)).add(uint64_t(lic.kernel));
+}
+
 ScalarField3D lic_source_field(const LicTextureKey& key, const SourceLocation& where) {
   const NoiseTexture noise(key.noise, where);
   const GainBias before = key.before;
@@ -36,12 +39,6 @@ struct PreparedSurface::LazyStreamlines {
   tbb::collaborative_once_flag once;
   std::optional<SurfaceStreamlines> value;
 };
-
-namespace {
-
-std::atomic<uint64_t> textures_built_total{0};
-
-}  // namespace
 
 PreparedSurface::PreparedSurface(std::shared_ptr<const RefinedSurface> refined, const OrientationOptions& orientation,
                                  const SourceLocation& where)
@@ -73,12 +70,12 @@ std::vector<std::shared_ptr<const LicTexture>> PreparedSurface::lic_textures(std
     NoiseTexture(key.noise, where);
     validate_lic_params(key.lic, where);
   }
-  std::lock_guard<std::mutex> lock(textures_mutex_);
+  std::map<LicTextureKey, std::shared_ptr<const LicTexture>> textures;
   std::vector<LicTextureKey> missing;
   for (const LicTextureKey& key : keys)
-    if (!textures_.count(key) && std::find(missing.begin(), missing.end(), key) == missing.end()) missing.push_back(key);
+    if (std::find(missing.begin(), missing.end(), key) == missing.end()) missing.push_back(key);
   while (!missing.empty()) {
-    // One tracing pass for every missing texture that shares the first one's streamlines and LIC parameters.
+    // One tracing pass for every texture that shares the first one's streamlines and LIC parameters.
     const LicTextureKey first = missing.front();
     std::vector<LicTextureKey> batch, rest;
     for (const LicTextureKey& key : missing) {
@@ -94,144 +91,26 @@ std::vector<std::shared_ptr<const LicTexture>> PreparedSurface::lic_textures(std
     for (size_t i = 0; i < batch.size(); ++i)
       built[i].add_patches(along, fields[i], first.lic, kLicPatchSpacing * batch[i].noise.noise_scale);
     for (size_t i = 0; i < batch.size(); ++i)
-      textures_.emplace(batch[i], std::make_shared<const LicTexture>(std::move(built[i])));
-    textures_built_total += batch.size();
+      textures.emplace(batch[i], std::make_shared<const LicTexture>(std::move(built[i])));
     missing = std::move(rest);
   }
   std::vector<std::shared_ptr<const LicTexture>> result;
-  for (const LicTextureKey& key : keys) result.push_back(textures_.at(key));
+  for (const LicTextureKey& key : keys) result.push_back(textures.at(key));
   return result;
 }
 
-namespace {
-
-// Two independent 64-bit hashes of a sequence of 32-bit words.
-struct Fingerprint {
-  uint64_t a = 0x243f6a8885a308d3ull, b = 0x13198a2e03707344ull;
-
-  void add_words(const void* data, size_t bytes) {
-    const unsigned char* p = static_cast<const unsigned char*>(data);
-    for (size_t i = 0; i + 8 <= bytes; i += 8) {
-      uint64_t w;
-      std::memcpy(&w, p + i, 8);
-      a = mix64(a ^ w) + 0x9e3779b97f4a7c15ull;
-      b = (b ^ mix64(w + 0xd1b54a32d192ed03ull)) * 0xff51afd7ed558ccdull;
-    }
-    for (size_t i = bytes & ~size_t(7); i < bytes; ++i) {
-      a = mix64(a ^ p[i]);
-      b = mix64(b + p[i] + 0x94d049bb133111ebull);
-    }
-    add_count(bytes);
-  }
-  void add_count(uint64_t n) {
-    a = mix64(a ^ (n + 0x632be59bd9b4e019ull));
-    b = mix64(b + n * 0x85ebca6bull);
-  }
-};
-
-struct SurfaceKey {
-  uint64_t hash_a, hash_b;
-  size_t vertices, triangles;
-  int level;
-  int seeds, smoothing_passes, fill_passes;
-  uint64_t seed;
-  float umbilic_anisotropy, reliable_anisotropy;
-
-  auto tied() const {
-    return std::tie(hash_a, hash_b, vertices, triangles, level, seeds, smoothing_passes, fill_passes, seed,
-                    umbilic_anisotropy, reliable_anisotropy);
-  }
-  bool operator<(const SurfaceKey& other) const { return tied() < other.tied(); }
-};
-
-SurfaceKey make_key(const TriangleMesh& control, int level, const OrientationOptions& orientation) {
-  Fingerprint print;
-  print.add_words(control.positions.data(), control.positions.size() * sizeof(Vec3f));
-  print.add_words(control.triangles.data(), control.triangles.size() * sizeof(Vec3i));
-  // Normals shape the curvature of a mesh used as given (level 0).
-  if (level == 0) print.add_words(control.normals.data(), control.normals.size() * sizeof(Vec3f));
-  return {print.a,
-          print.b,
-          control.positions.size(),
-          control.triangles.size(),
-          level,
-          orientation.seeds,
-          orientation.smoothing_passes,
-          orientation.fill_passes,
-          orientation.seed,
-          orientation.umbilic_anisotropy,
-          orientation.reliable_anisotropy};
+size_t PreparedSurface::bytes() const {
+  // Per vertex: the curvature field (k1, k2, d1, d2, normals), the oriented
+  // field and d2, and about as much again for adjacency and streamlines.
+  return mesh_->vertex_count() * 2 * (2 * sizeof(float) + 5 * sizeof(Vec3f));
 }
-
-struct SurfaceSlot {
-  tbb::collaborative_once_flag once;
-  std::shared_ptr<const PreparedSurface> surface;
-  uint64_t last_use = 0;
-};
-
-class SurfaceCache {
- public:
-  std::shared_ptr<const PreparedSurface> get(const std::shared_ptr<const RefinedSurface>& refined,
-                                             const OrientationOptions& orientation, const SourceLocation& where) {
-    const SurfaceKey key = make_key(*refined->control(), refined->level(), orientation);
-    std::shared_ptr<SurfaceSlot> slot;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      auto found = slots_.find(key);
-      if (found == slots_.end()) {
-        ++misses_;
-        found = slots_.emplace(key, std::make_shared<SurfaceSlot>()).first;
-      } else {
-        ++hits_;
-      }
-      slot = found->second;
-      slot->last_use = ++clock_;
-    }
-    tbb::collaborative_call_once(slot->once, [&] {
-      std::shared_ptr<const PreparedSurface> made;
-      tbb::this_task_arena::isolate(
-          [&] { made = std::make_shared<const PreparedSurface>(refined, orientation, where); });
-      std::lock_guard<std::mutex> lock(mutex_);  // eviction reads slot->surface under the lock
-      slot->surface = std::move(made);
-    });
-    std::lock_guard<std::mutex> lock(mutex_);
-    evict_beyond_capacity(slot.get());
-    return slot->surface;
-  }
-
-  SurfaceCacheStats stats() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return {hits_, misses_, textures_built_total.load(), slots_.size()};
-  }
-
-  void clear() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    slots_.clear();
-    hits_ = misses_ = 0;
-    textures_built_total = 0;
-  }
-
- private:
-  void evict_beyond_capacity(const SurfaceSlot* keep) {
-    drop_least_recent_idle(slots_, kSurfaceCacheCapacity, keep, [](const SurfaceSlot& slot) -> const auto& { return slot.surface; });
-  }
-
-  std::mutex mutex_;
-  std::map<SurfaceKey, std::shared_ptr<SurfaceSlot>> slots_;
-  uint64_t clock_ = 0, hits_ = 0, misses_ = 0;
-};
-
-SurfaceCache& surface_cache() {
-  static SurfaceCache cache;
-  return cache;
-}
-
-}  // namespace
 
 std::shared_ptr<const PreparedSurface> prepare_surface(const std::shared_ptr<const RefinedSurface>& refined,
                                                        const OrientationOptions& orientation,
                                                        const SourceLocation& where) {
-  return surface_cache().get(refined, orientation, where);
+  std::shared_ptr<const PreparedSurface> made;
+  tbb::this_task_arena::isolate([&] { made = std::make_shared<const PreparedSurface>(refined, orientation, where); });
+  return made;
 }
 
 std::shared_ptr<const PreparedSurface> prepare_surface(const TriangleMesh& control, int level,
@@ -242,18 +121,52 @@ std::shared_ptr<const PreparedSurface> prepare_surface(const TriangleMesh& contr
 }
 
 std::shared_ptr<const PreparedSurface> prepare_object_surface(const PreparedObject& object,
-                                                              const OrientationOptions& orientation) {
+                                                              const OrientationOptions& orientation,
+                                                              const ContentKey& orientation_key, ContentKey& key) {
   const SourceLocation where = object.desc ? object.desc->where : SourceLocation{};
   // A deforming object is prepared once, on its rest mesh (the paint lives in
   // object space on the surface, Lum & Ma 2001 §4), and shaded on whichever
   // shape this frame gives it: same triangles, same vertex order.
-  if (object.paint_surface) return prepare_surface(object.paint_surface, orientation, where);
-  LIMNER_CHECK(object.render_mesh, "watercolor: an object has no mesh to prepare");
-  return prepare_surface(std::make_shared<const RefinedSurface>(object.render_mesh, 0, where), orientation, where);
+  if (!object.paint_surface) {
+    LIMNER_CHECK(object.render_mesh, "watercolor: an object has no mesh to prepare");
+    return prepare_surface(std::make_shared<const RefinedSurface>(object.render_mesh, 0, where), orientation, where);
+  }
+  if (!object.cache) return prepare_surface(object.paint_surface, orientation, where);
+  key = ContentHasher().add(object.paint_key).add(orientation_key).key();
+  return object.cache->get<PreparedSurface>("surface", key, [&] {
+    std::shared_ptr<const PreparedSurface> surface = prepare_surface(object.paint_surface, orientation, where);
+    const size_t bytes = surface->bytes();
+    return Prepared<PreparedSurface>{std::move(surface), bytes};
+  });
 }
 
-SurfaceCacheStats surface_cache_stats() { return surface_cache().stats(); }
+namespace {
 
-void clear_surface_cache() { surface_cache().clear(); }
+// The textures of one prepare: what prepared_lic_textures keeps.
+struct LicTextureSet {
+  std::vector<std::shared_ptr<const LicTexture>> textures;
+};
+
+}  // namespace
+
+std::vector<std::shared_ptr<const LicTexture>> prepared_lic_textures(PreparationCache* cache, const ContentKey& surface_key,
+                                                                     const PreparedSurface& surface,
+                                                                     std::span<const LicTextureKey> keys,
+                                                                     const SourceLocation& where) {
+  if (!cache || keys.empty()) return surface.lic_textures(keys, where);
+  ContentHasher hasher;
+  hasher.add(surface_key).add(uint64_t(keys.size()));
+  for (const LicTextureKey& key : keys) key.add_to(hasher);
+  return cache
+      ->get<LicTextureSet>("lic textures", hasher.key(),
+                           [&] {
+                             auto set = std::make_shared<LicTextureSet>();
+                             set->textures = surface.lic_textures(keys, where);
+                             // A value per vertex of the surface per texture.
+                             const size_t bytes = set->textures.size() * surface.mesh().vertex_count() * sizeof(float);
+                             return Prepared<LicTextureSet>{std::move(set), bytes};
+                           })
+      ->textures;
+}
 
 }  // namespace limner

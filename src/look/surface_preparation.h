@@ -5,20 +5,21 @@
 // principal direction made a consistently oriented, smoothed vector field,
 // streamlines along it, and Fast LIC textures of object-space noise.
 //
-// Everything here is cached process-wide, so every pixel, frame and
-// re-render reuses it:
-// - a PreparedSurface is keyed by the control mesh's content (a 128-bit
-//   fingerprint of its positions, normals and triangles, and its sizes), the
-//   subdivision level and the orientation options. Keying by content rather
-//   than by address means a scene loaded again (a preview's re-render, the
-//   next frame) finds its meshes prepared, and a freed mesh's address being
-//   reused can never return a stale surface;
-// - its streamlines (one set per followed direction) and LIC textures (keyed
-//   by everything that changes their values: direction, noise, gain/bias
-//   before LIC, kernel, length, step) are built on first use and kept with it.
-// The cache keeps every surface still in use (held by a look) and, of the
-// others, the kSurfaceCacheCapacity most recently used.
-//
+// What is made here is kept in the render's PreparationCache
+// (core/preparation_cache.h), so every pixel, frame and re-render reuses it:
+// - "surface": a PreparedSurface, keyed by its refined surface's key (the
+//   control mesh's content and the level: PreparedObject::paint_key) and the
+//   orientation's parameters, those declared prepared() in its table
+//   (WatercolorParameters::orientation_key). A scene loaded again (a
+//   preview's re-render, the next frame) finds its meshes prepared, and a
+//   freed mesh's address being reused can never return a stale surface;
+// - "lic textures": the Fast LIC textures one object's layers ask for on a
+//   surface, keyed by the surface's key and every value that changes them
+//   (direction, noise, gain/bias before LIC, kernel, length, step: the
+//   LicTextureKey each layer resolves for the object's size).
+// Its streamlines (one set per followed direction) are built on first use
+// and kept with the surface.
+
 // Vertex correspondence: a PreparedSurface is built on a RefinedSurface, the
 // one the renderer traces (PreparedObject::paint_surface), so the renderer's
 // triangle and barycentrics index its mesh by construction. A surface found
@@ -62,6 +63,7 @@ struct LicTextureKey {
 
   bool operator<(const LicTextureKey& other) const;
   bool operator==(const LicTextureKey& other) const { return !(*this < other) && !(other < *this); }
+  void add_to(ContentHasher& hasher) const;  // the same values operator< compares
 };
 
 // The field LIC convolves for `key`: gain/bias(noise(p)), in [0, 1].
@@ -98,12 +100,15 @@ class PreparedSurface {
   // Streamlines along `which`, built on first use.
   const SurfaceStreamlines& streamlines(PrincipalDirection which) const;
 
-  // Fast LIC textures for `keys` (in that order), built on first use: keys
-  // that share a direction and LIC parameters are built in one tracing pass.
-  // Triangles with an edge longer than kLicPatchSpacing × the key's noise
-  // scale get patches (texture/lic_patches.h), filled as the render meets them.
+  // Fast LIC textures for `keys` (in that order), built now: keys that share
+  // a direction and LIC parameters are built in one tracing pass, and equal
+  // keys share one texture. Triangles with an edge longer than
+  // kLicPatchSpacing × the key's noise scale get patches
+  // (texture/lic_patches.h), filled as the render meets them.
   std::vector<std::shared_ptr<const LicTexture>> lic_textures(std::span<const LicTextureKey> keys,
                                                               const SourceLocation& where = {}) const;
+  // About how many bytes it holds (its fields and streamlines, not the textures).
+  size_t bytes() const;
 
  private:
   std::shared_ptr<const RefinedSurface> refined_;
@@ -113,38 +118,33 @@ class PreparedSurface {
 
   struct LazyStreamlines;
   std::unique_ptr<LazyStreamlines> streamlines_[2];
-  mutable std::mutex textures_mutex_;
-  mutable std::map<LicTextureKey, std::shared_ptr<const LicTexture>> textures_;
 };
 
-inline constexpr size_t kSurfaceCacheCapacity = 16;
-
-// The prepared surface of `refined`, from the process-wide cache (by its
-// control mesh's content and level) or made now. Throws BadInput (at
-// `where`) like subdivide_with_curvature and orient_direction_field.
+// The prepared surface of `refined`, made now (tests and benchmarks that
+// have no render's cache). Throws BadInput (at `where`) like
+// subdivide_with_curvature and orient_direction_field.
 std::shared_ptr<const PreparedSurface> prepare_surface(const std::shared_ptr<const RefinedSurface>& refined,
                                                        const OrientationOptions& orientation,
                                                        const SourceLocation& where = {});
-// The same for a copy of `control` Loop-subdivided `level` times (tests and
-// benchmarks that have no renderer's surface).
+// The same for a copy of `control` Loop-subdivided `level` times.
 std::shared_ptr<const PreparedSurface> prepare_surface(const TriangleMesh& control, int level,
                                                        const OrientationOptions& orientation,
                                                        const SourceLocation& where = {});
 
 // The prepared surface for an object as RenderScene prepared it: on its
 // paint surface (the rest mesh's for a deforming object), or, for an object
-// made without one, on its traced mesh as given.
+// made without one, on its traced mesh as given; from the object's cache
+// (kind "surface", keyed by its paint_key and `orientation_key`) when it
+// has one. Sets `key` to the surface's key there.
 std::shared_ptr<const PreparedSurface> prepare_object_surface(const PreparedObject& object,
-                                                              const OrientationOptions& orientation);
+                                                              const OrientationOptions& orientation,
+                                                              const ContentKey& orientation_key, ContentKey& key);
 
-struct SurfaceCacheStats {
-  uint64_t surface_hits = 0, surface_misses = 0;  // prepare_surface lookups
-  uint64_t textures_built = 0;                    // LIC textures made (all surfaces)
-  size_t surfaces = 0;                            // held now
-};
-SurfaceCacheStats surface_cache_stats();
-// Drops every cached surface (surfaces still held elsewhere stay valid) and
-// resets the statistics; for benchmarks that time a cold preparation.
-void clear_surface_cache();
+// surface.lic_textures(keys), from `cache` (kind "lic textures", keyed by
+// `surface_key` and the keys) when it is not null.
+std::vector<std::shared_ptr<const LicTexture>> prepared_lic_textures(PreparationCache* cache, const ContentKey& surface_key,
+                                                                     const PreparedSurface& surface,
+                                                                     std::span<const LicTextureKey> keys,
+                                                                     const SourceLocation& where = {});
 
 }  // namespace limner

@@ -90,7 +90,8 @@ std::vector<MediaLayer> WatercolorLook::media_layers() const {
 
 void WatercolorLook::prepare(const PreparedObject& object) {
   auto state = std::make_shared<ObjectState>();
-  state->surface = prepare_object_surface(object, parameters_.orientation);
+  ContentKey surface_key;
+  state->surface = prepare_object_surface(object, parameters_.orientation, parameters_.orientation_key, surface_key);
   if (object.desc) {
     const float determinant = std::abs(object.desc->transform.topLeftCorner<3, 3>().determinant());
     if (determinant > 0.0f && std::isfinite(determinant)) state->curvature_scale = 1.0f / std::cbrt(determinant);
@@ -132,7 +133,8 @@ void WatercolorLook::prepare(const PreparedObject& object) {
       values[v] = std::max(0.0f, 1.0f + layer.effects.turbulence *
                                             turbulence_noise(vertices[v], scale, layer.texture.source.noise.seed));
   }
-  const std::vector<std::shared_ptr<const LicTexture>> built = state->surface->lic_textures(fast_keys);
+  const std::vector<std::shared_ptr<const LicTexture>> built =
+      prepared_lic_textures(object.cache, surface_key, *state->surface, fast_keys);
   for (size_t k = 0; k < built.size(); ++k) state->textures[fast_layers[k]] = built[k];
 
   std::lock_guard<std::mutex> lock(prepare_mutex_);

@@ -2,6 +2,7 @@
 #include "look/watercolor_parameters.h"
 
 #include "core/parameter_table.h"
+#include "core/prepared_parameters.h"
 
 #include <algorithm>
 
@@ -371,7 +372,11 @@ WatercolorParameters read_watercolor_parameters(const Parameters& params, const 
   }
   if (!effects)
     for (WatercolorLayer& layer : result.layers) layer.effects = no_layer_effects();
-  if (const std::optional<Parameters> p = params.optional_child("orientation")) {
+  const std::optional<Parameters> orientation = params.optional_child("orientation");
+  ContentHasher orientation_key;
+  add_prepared_parameters(orientation_key, orientation_table(), orientation ? orientation->object() : Json());
+  result.orientation_key = orientation_key.key();
+  if (const std::optional<Parameters>& p = orientation) {
     OrientationOptions& o = result.orientation;
     const ParameterTable& keys = orientation_table();
     o.seeds = read_int(*p, keys["seeds"]);

@@ -115,6 +115,9 @@ struct WatercolorLayer {
 struct WatercolorParameters {
   std::vector<WatercolorLayer> layers;
   OrientationOptions orientation;
+  // The orientation's keys declared prepared() in its table, as a cache key
+  // (core/prepared_parameters.h): a surface is prepared again when one changes.
+  ContentKey orientation_key;
   bool two_sided = true;  // paint back faces (the inside of a cup) with the flipped normal
 };
 

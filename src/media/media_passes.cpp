@@ -279,7 +279,7 @@ void run_passes(ImageBuffer& film, const MediaFrame& frame, const PaperField& pa
     }
     if (wobble) {
       const PassClock wobble_clock(frame.pass_seconds, "wobble");
-      wobble_layer(layer, g, scale);
+      wobble_layer(layer, g, scale, frame.cache);
     }
     AovOut bled(film, layer_aov(n, "bleeding"), count);
     if (bleeding) {
@@ -383,7 +383,7 @@ void run_media_passes(ImageBuffer& film, const MediaFrame& frame) {
   std::shared_ptr<const PaperField> paper;
   {
     const PassClock clock(frame.pass_seconds, "paper");
-    paper = paper_field(settings.paper_sheet, film.width(), film.height(), frame.pixel_scale);
+    paper = paper_field(settings.paper_sheet, film.width(), film.height(), frame.pixel_scale, frame.cache);
   }
   if (layer_count > 0) run_passes(film, frame, *paper, layer_count);
   if (paper_aovs)
@@ -401,7 +401,7 @@ void composite_background(ImageBuffer& image, const MediaFrame& frame) {
   if (alpha <= 0.0f) return;
   // The paper (with its relief) when effects are on: the same sheet the passes mixed on (kept, not made again).
   const std::shared_ptr<const PaperField> paper =
-      settings.effects ? paper_field(settings.paper_sheet, image.width(), image.height(), frame.pixel_scale) : nullptr;
+      settings.effects ? paper_field(settings.paper_sheet, image.width(), image.height(), frame.pixel_scale, frame.cache) : nullptr;
   const PassClock clock(frame.pass_seconds, "background");
   tbb::parallel_for(0, image.height(), [&](int y) {
     throw_if_stop_requested();

@@ -14,6 +14,7 @@
 // flat paper the added term is exactly 0.
 #pragma once
 
+#include "core/preparation_cache.h"
 #include "io/image_buffer.h"
 #include "look/layer_effects.h"
 #include "media/pass_clock.h"
@@ -32,6 +33,9 @@ struct MediaFrame {
   std::vector<std::vector<MediaLayer>> object_layers;
   int solo_layer = -1;  // RenderOptions::solo_layer: only this layer is mixed
   std::vector<PassTime>* pass_seconds = nullptr;  // when set, each pass's time is added there (media/pass_clock.h)
+  // Where the image-space noise (paper, wobble) is kept between renders:
+  // the render's cache (kinds "paper", "wobble"); null: made for this frame.
+  PreparationCache* cache = nullptr;
 };
 
 // The most media layers any object has (0: the passes have nothing to do).

@@ -2,7 +2,6 @@
 #include "media/paper_grain.h"
 #include "core/stop_request.h"
 
-#include "media/recent_cache.h"
 #include "texture/brush_image.h"
 #include "texture/perlin_noise.h"
 
@@ -102,12 +101,18 @@ std::shared_ptr<const PaperField> make_paper_field(const PaperDesc& sheet, int w
 
 }  // namespace
 
-std::shared_ptr<const PaperField> paper_field(const PaperDesc& sheet, int width, int height, float pixel_scale) {
-  using Key = std::tuple<float, uint32_t, int, std::string, float, float, float, int, int, float>;
-  const Key key{sheet.grain_size, sheet.grain_seed, sheet.grain_octaves, sheet.grain_image, sheet.relief,
-                sheet.light_azimuth_degrees, sheet.light_elevation_degrees, width, height, pixel_scale};
-  static RecentCache<Key, PaperField> recent(4);  // a render and the preview's levels
-  return recent.get(key, [&] { return make_paper_field(sheet, width, height, pixel_scale); });
+std::shared_ptr<const PaperField> paper_field(const PaperDesc& sheet, int width, int height, float pixel_scale,
+                                              PreparationCache* cache) {
+  if (!cache) return make_paper_field(sheet, width, height, pixel_scale);
+  ContentHasher key;
+  key.add(double(sheet.grain_size)).add(uint64_t(sheet.grain_seed)).add(uint64_t(sheet.grain_octaves));
+  key.add(std::string_view(sheet.grain_image)).add(double(sheet.relief));
+  key.add(double(sheet.light_azimuth_degrees)).add(double(sheet.light_elevation_degrees));
+  key.add(uint64_t(width)).add(uint64_t(height)).add(double(pixel_scale));
+  return cache->get<PaperField>("paper", key.key(), [&] {
+    return Prepared<PaperField>{make_paper_field(sheet, width, height, pixel_scale),
+                                2 * size_t(width) * size_t(height) * sizeof(float)};
+  });
 }
 
 }  // namespace limner

@@ -10,6 +10,7 @@
 // normal, l the paper's light, so flat paper (or relief 0) has shade 1.
 #pragma once
 
+#include "core/preparation_cache.h"
 #include "scene/scene_desc.h"
 
 #include <memory>
@@ -30,8 +31,10 @@ struct PaperField {
 // The paper of `sheet` for an image of width×height pixels, each
 // `pixel_scale` pixels of the scene's image size (a preview at half the
 // resolution has 2), so every level shows the same sheet. Deterministic.
-// The last few fields made are kept (the paper is the same in every frame).
+// Kept in `cache` (kind "paper", by the sheet's values and the size) when it
+// is not null: the paper is the same in every frame and every preview level.
 // An unreadable grain image is a BadInput error at its location.
-std::shared_ptr<const PaperField> paper_field(const PaperDesc& sheet, int width, int height, float pixel_scale);
+std::shared_ptr<const PaperField> paper_field(const PaperDesc& sheet, int width, int height, float pixel_scale,
+                                              PreparationCache* cache = nullptr);
 
 }  // namespace limner

@@ -2,7 +2,6 @@
 #include "media/wobble.h"
 #include "core/stop_request.h"
 
-#include "media/recent_cache.h"
 #include "texture/perlin_noise.h"
 
 #include <tbb/parallel_for.h>
@@ -41,17 +40,26 @@ std::shared_ptr<const WobbleNoise> make_wobble_noise(int width, int height, floa
   return noise;
 }
 
+// It depends only on the pixel: every frame of a render (and the preview's levels) reuses it.
 std::shared_ptr<const WobbleNoise> wobble_noise(int width, int height, float pixel_scale, float wobble_scale,
-                                                uint32_t seed) {
-  using Key = std::tuple<int, int, float, float, uint32_t>;
-  static RecentCache<Key, WobbleNoise> recent(4);  // a few layers, a render and the preview's levels
-  return recent.get(Key{width, height, pixel_scale, wobble_scale, seed % 64u},
-                    [&] { return make_wobble_noise(width, height, pixel_scale, wobble_scale, seed); });
+                                                uint32_t seed, PreparationCache* cache) {
+  if (!cache) return make_wobble_noise(width, height, pixel_scale, wobble_scale, seed);
+  const ContentKey key = ContentHasher()
+                             .add(uint64_t(width))
+                             .add(uint64_t(height))
+                             .add(double(pixel_scale))
+                             .add(double(wobble_scale))
+                             .add(uint64_t(seed % 64u))
+                             .key();
+  return cache->get<WobbleNoise>("wobble", key, [&] {
+    return Prepared<WobbleNoise>{make_wobble_noise(width, height, pixel_scale, wobble_scale, seed),
+                                 2 * size_t(width) * size_t(height) * sizeof(float)};
+  });
 }
 
 }  // namespace
 
-void wobble_layer(LayerBuffer& layer, const FrameGeometry& g, float pixel_scale) {
+void wobble_layer(LayerBuffer& layer, const FrameGeometry& g, float pixel_scale, PreparationCache* cache) {
   // The noise of each object's paint (objects differ in seed and scale).
   std::vector<std::shared_ptr<const WobbleNoise>> noise_of_object(layer.paint_of_object.size());
   for (size_t o = 0; o < noise_of_object.size(); ++o) {
@@ -64,7 +72,8 @@ void wobble_layer(LayerBuffer& layer, const FrameGeometry& g, float pixel_scale)
         noise_of_object[o] = noise_of_object[p];
     }
     if (!noise_of_object[o])
-      noise_of_object[o] = wobble_noise(g.frame_width, g.frame_height, pixel_scale, paint->effects.wobble_scale, paint->seed);
+      noise_of_object[o] =
+        wobble_noise(g.frame_width, g.frame_height, pixel_scale, paint->effects.wobble_scale, paint->seed, cache);
   }
   const std::vector<float> source = layer.thickness;
   tbb::parallel_for(0, g.height, [&](int y) {

@@ -6,11 +6,13 @@
 // leaves a gap of bare paper.
 #pragma once
 
+#include "core/preparation_cache.h"
 #include "media/layer_buffer.h"
 
 namespace limner {
 
-// In place; each pixel's layer seed picks its own noise.
-void wobble_layer(LayerBuffer& layer, const FrameGeometry& geometry, float pixel_scale);
+// In place; each pixel's layer seed picks its own noise, kept in `cache`
+// (kind "wobble", by image size, scale and seed) when it is not null.
+void wobble_layer(LayerBuffer& layer, const FrameGeometry& geometry, float pixel_scale, PreparationCache* cache = nullptr);
 
 }  // namespace limner

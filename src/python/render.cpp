@@ -32,6 +32,7 @@ struct RenderRequest {
   std::vector<std::string> aovs;  // {"all"}: every AOV the scene has
   int threads = 0;
   std::string look;
+  PreparationCache* cache = nullptr;  // the Scene's
 };
 
 // What the worker thread and the waiting caller share.
@@ -61,10 +62,12 @@ void render_frames_of(const Shot& shot, const RenderRequest& request, RenderJob&
     thread_limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, request.threads);
   RenderSceneOptions scene_options;
   scene_options.look_override = request.look;
+  scene_options.cache = request.cache;
   std::vector<std::string> aovs = request.aovs;
   for (size_t position = 0; position < request.frames.size() && !job.cancelled; ++position) {
     const int frame = request.frames[position];
     const SceneDesc scene = shot.load_frame(frame);
+    request.cache->begin_render();
     const RenderScene render_scene(scene, scene_options);
     if (position == 0) {
       job.total_pixels = std::max<int64_t>(1, int64_t(scene.render.width) * scene.render.height * int64_t(request.frames.size()));
@@ -100,6 +103,7 @@ std::vector<Image> render(const Scene& scene, RenderRequest request, const py::o
     throw_input_error(SourceLocation{"threads=" + std::to_string(request.threads)},
                       "threads must be 0 (all cores) to " + std::to_string(kMaxRenderThreads));
   Shot shot = scene.shot();
+  request.cache = &scene.cache();
   if (request.frames.empty()) request.frames.push_back(shot.animation().first_frame);
 
   auto job = std::make_shared<RenderJob>();

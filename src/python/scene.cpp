@@ -124,9 +124,12 @@ std::shared_ptr<const JsonDocument> document_from(const py::object& source, cons
 Scene::Scene(std::shared_ptr<const JsonDocument> base) : base_(std::move(base)) { loaded_ = check(overrides_); }
 
 std::shared_ptr<JsonDocument> Scene::check(const std::vector<std::string>& overrides) const {
-  const Shot shot(base_, overrides);
+  const Shot shot(base_, overrides, cache_.get());
   SceneDesc scene = shot.load_frame(shot.animation().first_frame);
-  const RenderScene built(scene);  // the looks' parameters are read here
+  cache_->begin_render();
+  RenderSceneOptions options;
+  options.cache = cache_.get();  // what the check prepares, the render reuses
+  const RenderScene built(scene, options);  // the looks' parameters are read here
   return scene.document;
 }
 
@@ -157,7 +160,7 @@ void edit_scene(Scene& scene, const std::string& assignment) {
 }  // namespace
 
 Json Scene::schema() const {
-  return build_parameter_schema(make_watercolor_layers_explicit(*loaded_));
+  return build_parameter_schema(make_watercolor_layers_explicit(*loaded_), cache_.get());
 }
 
 Json Scene::get(const std::string& key) const {
@@ -230,7 +233,28 @@ limner.BadInput, with the location, for a bad path or value and keeps nothing.)"
                              },
                              "(first, last) frame of the scene's animation.")
       .def_property_readonly("fps", [](const Scene& scene) { return scene.shot().animation().fps; })
-      .def("copy", [](const Scene& scene) { return Scene(scene); }, "An independent copy with the same edits.")
+      .def("copy", [](const Scene& scene) { return Scene(scene); },
+           "An independent copy with the same edits (it shares the preparation cache, which is keyed by content).")
+      .def(
+          "cache_stats",
+          [](const Scene& scene) {
+            py::list kinds;
+            for (const PreparationKindStats& s : scene.cache().stats()) {
+              py::dict kind;
+              kind["kind"] = s.kind;
+              kind["entries"] = s.entries;
+              kind["bytes"] = s.bytes;
+              kind["hits"] = s.hits;
+              kind["misses"] = s.misses;
+              kind["builds"] = s.builds;
+              kind["build_seconds"] = s.build_seconds;
+              kind["evictions"] = s.evictions;
+              kinds.append(kind);
+            }
+            return kinds;
+          },
+          "What the scene's preparation cache did, as `limner render --stats` prints it: one dict per kind "
+          "(kind, entries, bytes, hits, misses, builds, build_seconds, evictions).")
       .def(
           "info",
           [](const Scene& scene, std::optional<int> frame) {

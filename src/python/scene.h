@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/json_document.h"
+#include "core/preparation_cache.h"
 #include "render/shot.h"
 
 #include <pybind11/pybind11.h>
@@ -37,8 +38,12 @@ class Scene {
   Json schema() const;
 
   const std::vector<std::string>& overrides() const { return overrides_; }
+  // What its checks and renders prepared, kept for the next (a copy shares it):
+  // Scene.cache_stats() reads its statistics.
+  PreparationCache& cache() const { return *cache_; }
+
   // The shot the edited scene renders (its animation read, BadInput if bad).
-  Shot shot() const { return Shot(base_, overrides_); }
+  Shot shot() const { return Shot(base_, overrides_, cache_.get()); }
 
  private:
   // Loads and builds the scene with `overrides`, throwing its first error; returns the loaded document.
@@ -47,6 +52,7 @@ class Scene {
   std::shared_ptr<const JsonDocument> base_;
   std::vector<std::string> overrides_;
   std::shared_ptr<JsonDocument> loaded_;  // the first frame's document, edits applied
+  std::shared_ptr<PreparationCache> cache_ = std::make_shared<PreparationCache>();  // thread-safe
 };
 
 // limner.Scene in `module`.

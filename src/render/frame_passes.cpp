@@ -43,6 +43,7 @@ FramePlan plan_frame(const RenderScene& scene, const RenderOptions& options, con
   plan.media.background_alpha = resolved_background_alpha(scene);
   plan.media.pixel_scale = float(scene.desc().render.width) / float(settings.width);
   plan.media.solo_layer = options.solo_layer;
+  plan.media.cache = &scene.cache();
   if (settings.effects) plan.media.object_layers = object_media_layers(scene);
   const std::vector<std::string> media_names = frame_pass_aov_names(scene);
   plan.film_aovs = options.aovs;

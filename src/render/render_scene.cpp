@@ -2,8 +2,7 @@
 
 #include "core/check.h"
 
-#include "render/embree_mesh_cache.h"
-#include "render/render_mesh_cache.h"
+#include "render/prepared_meshes.h"
 #include "render/scene_extent.h"
 #include "render/screen_dicing.h"
 
@@ -32,7 +31,7 @@ const Look* RenderScene::look_for(const ObjectDesc& object, const RenderSceneOpt
   }
   auto found = looks_by_style_.find(key);
   if (found == looks_by_style_.end()) {
-    LookContext context{&scene_};
+    LookContext context{&scene_, cache_};
     std::unique_ptr<Look> look;
     if (params) {
       look = create_look(look_name, *params, context, params->location());
@@ -63,13 +62,16 @@ std::vector<int> RenderScene::subdivision_levels(const SceneDesc& scene, const R
 }
 
 RenderScene::RenderScene(const SceneDesc& scene, const RenderSceneOptions& options)
-    : scene_(scene), camera_(scene.camera, scene.render.width, scene.render.height),
+    : scene_(scene),
+      own_cache_(options.cache ? nullptr : std::make_unique<PreparationCache>()),
+      cache_(options.cache ? options.cache : own_cache_.get()),
+      camera_(scene.camera, scene.render.width, scene.render.height),
       levels_(subdivision_levels(scene, options)) {
   check_scene_extent(scene, camera_);  // before anything reaches Embree
   // Every style is turned into a look even if unused, so its typos are reported.
   for (const StyleDesc& style : scene.styles) {
     if (looks_by_style_.count("style " + style.name)) continue;
-    LookContext context{&scene_};
+    LookContext context{&scene_, cache_};
     looks_by_style_.emplace("style " + style.name, create_look(style.look, style.params, context, style.params.location()));
   }
 
@@ -86,19 +88,37 @@ RenderScene::RenderScene(const SceneDesc& scene, const RenderSceneOptions& optio
     if (std::find(look_order_.begin(), look_order_.end(), look) == look_order_.end()) look_order_.push_back(look);
   }
 
-  // One refined surface per distinct (mesh, level), subdivided once, in parallel.
-  std::map<std::pair<const TriangleMesh*, int>, std::shared_ptr<const RefinedSurface>> surfaces;
+  // One refined surface per distinct (mesh, level), subdivided once, in
+  // parallel, from the cache: the next frame of an animation, or an edit,
+  // reuses an unchanged mesh's. A deforming object's pose is new every frame
+  // and never comes again: it is subdivided for this scene alone.
+  struct Surface {
+    std::shared_ptr<const TriangleMesh> control;
+    int level = 0;
+    SourceLocation where;
+    bool pose = false;
+    ContentKey key;
+    std::shared_ptr<const RefinedSurface> refined;
+  };
+  std::map<std::pair<const TriangleMesh*, int>, Surface> surfaces;
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const ObjectDesc& object = scene.objects[i];
-    for (const auto& mesh : {object.mesh, object.rest_mesh}) {
-      // Cached process-wide: the next frame of an animation reuses the subdivision.
+    for (const auto& mesh : {object.mesh, object.rest_mesh})
       if (mesh && !surfaces.count({mesh.get(), levels_[i]}))
-        surfaces[{mesh.get(), levels_[i]}] = refined_surface(mesh, levels_[i], object.where);
-    }
+        surfaces[{mesh.get(), levels_[i]}] = Surface{mesh, levels_[i], object.where, object.rest_mesh && object.rest_mesh != object.mesh && mesh == object.mesh};
   }
-  std::vector<const RefinedSurface*> to_refine;
-  for (const auto& entry : surfaces) to_refine.push_back(entry.second.get());
-  tbb::parallel_for(size_t(0), to_refine.size(), [&](size_t k) { to_refine[k]->mesh(); });
+  std::vector<Surface*> to_refine;
+  for (auto& entry : surfaces) to_refine.push_back(&entry.second);
+  tbb::parallel_for(size_t(0), to_refine.size(), [&](size_t k) {
+    Surface& s = *to_refine[k];
+    if (s.pose) {
+      s.refined = std::make_shared<const RefinedSurface>(s.control, s.level, s.where);
+      s.refined->mesh();
+      return;
+    }
+    s.key = refined_surface_key(*s.control, s.level);
+    s.refined = prepared_refined_surface(*cache_, s.key, s.control, s.level, s.where);
+  });
 
   device_ = shared_embree_device();
   embree_ = std::make_unique<EmbreeScene>(device_);
@@ -107,22 +127,25 @@ RenderScene::RenderScene(const SceneDesc& scene, const RenderSceneOptions& optio
   for (RenderObject& target : objects_) {
     const ObjectDesc& object = *target.prepared.desc;
     const int level = levels_[size_t(target.prepared.index)];
-    const std::shared_ptr<const RefinedSurface>& traced = surfaces[{object.mesh.get(), level}];
-    target.prepared.render_mesh = traced->mesh();
-    target.prepared.paint_surface = traced;
-    if (object.rest_mesh) {
-      target.prepared.paint_surface = surfaces[{object.rest_mesh.get(), level}];
+    const Surface& traced = surfaces[{object.mesh.get(), level}];
+    target.prepared.render_mesh = traced.refined->mesh();
+    target.prepared.paint_surface = traced.refined;
+    const Surface* rest = object.rest_mesh ? &surfaces[{object.rest_mesh.get(), level}] : nullptr;
+    target.prepared.cache = cache_;
+    target.prepared.paint_key = rest ? rest->key : traced.key;
+    if (rest) {
+      target.prepared.paint_surface = rest->refined;
       target.prepared.rest_render_mesh = target.prepared.paint_surface->mesh();
       LIMNER_CHECK(target.prepared.rest_render_mesh->triangles == target.prepared.render_mesh->triangles,
                    "object '" + object.name + "': its deformed mesh does not match its rest mesh");
     }
     const TriangleMesh* mesh = target.prepared.render_mesh.get();
     auto id = mesh_ids.find(mesh);
-    // Built once per process: an unchanged mesh is not built again for the next frame or edit,
-    // and a deforming one refits the BVH of its previous pose.
+    // From the cache: an unchanged mesh is not built again for the next frame
+    // or edit, and a deforming one refits the BVH of its previous pose.
     if (id == mesh_ids.end())
-      id = mesh_ids.emplace(mesh, embree_->add_mesh(object.rest_mesh ? refitted_embree_mesh(target.prepared.rest_render_mesh, *mesh)
-                                                                      : cached_embree_mesh(target.prepared.render_mesh)))
+      id = mesh_ids.emplace(mesh, embree_->add_mesh(rest ? deforming_bvhs(*cache_, rest->key, *rest->refined->mesh())->take(*mesh)
+                                                         : prepared_bvh(*cache_, traced.key, *mesh)))
                .first;
     embree_->add_instance(id->second, target.object_to_world);
     Vec3f object_lower, object_upper;
@@ -142,7 +165,7 @@ RenderScene::RenderScene(const SceneDesc& scene, const RenderSceneOptions& optio
       if (candidate == look) candidate->prepare(objects_[i].prepared);
   });
   // What the looks took from the surfaces is made; the refiners kept for them go.
-  for (const RefinedSurface* surface : to_refine) surface->release_refinement();
+  for (const Surface* surface : to_refine) surface->refined->release_refinement();
 }
 
 }  // namespace limner

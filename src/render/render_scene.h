@@ -2,6 +2,7 @@
 // Embree instance per object, a look per style, the camera for the image size.
 #pragma once
 
+#include "core/preparation_cache.h"
 #include "look/look.h"
 #include "render/camera.h"
 #include "render/embree_scene.h"
@@ -29,6 +30,11 @@ struct RenderSceneOptions {
   // render.dicing_rate (render/screen_dicing.h); 0: the scene's render size.
   // A preview renders smaller pictures than the scene's and dices for them.
   int dicing_width = 0, dicing_height = 0;
+  // Where the preparation (subdivisions, BVHs, the looks' surfaces, media
+  // noise, brushes) is found and kept: the caller's, so its next render
+  // reuses it (core/preparation_cache.h). Null: the scene makes its own,
+  // which goes with it.
+  PreparationCache* cache = nullptr;
 };
 
 class RenderScene {
@@ -52,11 +58,15 @@ class RenderScene {
   const std::vector<const Look*>& looks() const { return look_order_; }
   // A length scale of the scene (bounding-sphere radius), for ray offsets.
   float scene_scale() const { return scene_scale_; }
+  // The preparation cache it was built with (its own if none was given).
+  PreparationCache& cache() const { return *cache_; }
 
  private:
   const Look* look_for(const ObjectDesc& object, const RenderSceneOptions& options);
 
   const SceneDesc& scene_;
+  std::unique_ptr<PreparationCache> own_cache_;
+  PreparationCache* cache_ = nullptr;
   Camera camera_;
   std::vector<RenderObject> objects_;
   std::vector<int> levels_;

@@ -4,8 +4,11 @@
 
 namespace limner {
 
-Shot::Shot(std::shared_ptr<const JsonDocument> base, std::vector<std::string> overrides)
-    : base_(std::move(base)), overrides_(std::move(overrides)), animation_(read_scene_animation(*base_, overrides_)) {}
+Shot::Shot(std::shared_ptr<const JsonDocument> base, std::vector<std::string> overrides, PreparationCache* cache)
+    : base_(std::move(base)),
+      overrides_(std::move(overrides)),
+      cache_(cache),
+      animation_(read_scene_animation(*base_, overrides_, cache_)) {}
 
 std::vector<int> Shot::animation_frames() const {
   std::vector<int> frames;
@@ -13,12 +16,13 @@ std::vector<int> Shot::animation_frames() const {
   return frames;
 }
 
-void Shot::fit_camera_over(const std::vector<int>& frames) { camera_ = fit_shot_camera(*base_, overrides_, frames); }
+void Shot::fit_camera_over(const std::vector<int>& frames) { camera_ = fit_shot_camera(*base_, overrides_, frames, cache_); }
 
 SceneDesc Shot::load_frame(int frame) const {
   SceneLoadOptions options;
   options.frame = double(frame);
   options.shot_camera = camera_;
+  options.cache = cache_;
   return load_scene_document(std::make_shared<JsonDocument>(*base_), overrides_, options);
 }
 

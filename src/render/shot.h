@@ -24,7 +24,8 @@ struct ShotFrame;
 class Shot {
  public:
   // Reads the animation with `overrides` applied (BadInput at its location).
-  Shot(std::shared_ptr<const JsonDocument> base, std::vector<std::string> overrides);
+  // Imported files are kept in `cache` (the renderer's) when it is not null.
+  Shot(std::shared_ptr<const JsonDocument> base, std::vector<std::string> overrides, PreparationCache* cache = nullptr);
 
   const JsonDocument& base() const { return *base_; }
   const std::vector<std::string>& overrides() const { return overrides_; }
@@ -45,6 +46,7 @@ class Shot {
  private:
   std::shared_ptr<const JsonDocument> base_;
   std::vector<std::string> overrides_;
+  PreparationCache* cache_ = nullptr;
   Animation animation_;
   std::optional<CameraDesc> camera_;
 };

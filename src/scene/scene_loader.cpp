@@ -3,6 +3,7 @@
 
 #include "core/file_confinement.h"
 #include "core/regular_file.h"
+#include "geometry/mesh_content.h"
 #include "geometry/subdivision_budget.h"
 
 #include "scene/animation.h"
@@ -212,59 +213,26 @@ LightDesc read_light(const Parameters& p) {
   return light;
 }
 
-// Mesh and glTF files are imported once per process and shared by every
-// scene loaded from then on (each frame of an animation, each re-render), so
-// their meshes keep their identity and everything prepared from them stays
-// cached. A file is imported again when its modification time or size
-// changes; the kImportCacheCapacity most recently used files are kept.
-constexpr size_t kImportCacheCapacity = 32;
-
-class ImportCache {
- public:
-  std::shared_ptr<const ImportedScene> get(const fs::path& file, const SourceLocation& where) {
-    std::error_code error;
-    const fs::path absolute = fs::absolute(file, error).lexically_normal();
-    const std::string key = (error ? file : absolute).string();
-    Stamp stamp;
-    stamp.time = fs::last_write_time(file, error);
-    stamp.size = error ? 0 : fs::file_size(file, error);
-    std::unique_lock lock(mutex_);
-    for (auto entry = entries_.begin(); entry != entries_.end(); ++entry) {
-      if (entry->key != key) continue;
-      if (entry->stamp == stamp) {
-        entries_.splice(entries_.begin(), entries_, entry);  // most recently used first
-        return entry->scene;
-      }
-      entries_.erase(entry);
-      break;
-    }
-    lock.unlock();
-    // Imported outside the lock: a large file must not hold up other loads.
+// A mesh or glTF file imported, from `cache` (kind "import", keyed by its
+// absolute path, size and modification time: a changed file is imported
+// again) or now. Every frame of an animation and every edit of a preview
+// finds its files imported.
+std::shared_ptr<const ImportedScene> imported_file(PreparationCache& cache, const fs::path& file,
+                                                   const SourceLocation& where) {
+  std::error_code error;
+  const fs::path absolute = fs::absolute(file, error).lexically_normal();
+  const std::string path = (error ? file : absolute).string();
+  const fs::file_time_type time = fs::last_write_time(file, error);
+  const uintmax_t size = error ? 0 : fs::file_size(file, error);
+  const ContentKey key =
+      ContentHasher().add(std::string_view(path)).add(uint64_t(time.time_since_epoch().count())).add(uint64_t(size)).key();
+  return cache.get<ImportedScene>("import", key, [&] {
     auto scene = std::make_shared<const ImportedScene>(import_file(file, where));
-    lock.lock();
-    entries_.push_front(Entry{key, stamp, scene});
-    while (entries_.size() > kImportCacheCapacity) entries_.pop_back();
-    return scene;
-  }
-
- private:
-  struct Stamp {
-    fs::file_time_type time{};
-    uintmax_t size = 0;
-    bool operator==(const Stamp&) const = default;
-  };
-  struct Entry {
-    std::string key;
-    Stamp stamp;
-    std::shared_ptr<const ImportedScene> scene;
-  };
-  std::mutex mutex_;
-  std::list<Entry> entries_;
-};
-
-ImportCache& import_cache() {
-  static ImportCache cache;
-  return cache;
+    size_t bytes = 0;
+    for (const ObjectDesc& object : scene->objects)
+      if (object.mesh) bytes += mesh_bytes(*object.mesh);
+    return Prepared<ImportedScene>{std::move(scene), bytes};
+  });
 }
 
 // The clip of `animation` that plays for `choice` (kAllClips: every clip).
@@ -312,11 +280,12 @@ int chosen_clip(const GltfSceneAnimation& animation, const ClipChoice& choice, c
 // hold that is not used (warnings) and their clips.
 class MeshFileCache {
  public:
-  MeshFileCache(double seconds, ClipChoice clip) : seconds_(seconds), clip_(std::move(clip)) {}
+  MeshFileCache(PreparationCache& cache, double seconds, ClipChoice clip)
+      : cache_(cache), seconds_(seconds), clip_(std::move(clip)) {}
   const ImportedScene& get(const fs::path& file, const SourceLocation& where) {
     auto found = files_.find(file.string());
     if (found == files_.end()) {
-      const std::shared_ptr<const ImportedScene> imported = import_cache().get(file, where);
+      const std::shared_ptr<const ImportedScene> imported = imported_file(cache_, file, where);
       warnings.insert(warnings.end(), imported->warnings.begin(), imported->warnings.end());
       int clip = kAllClips;
       if (imported->animation) {
@@ -335,6 +304,7 @@ class MeshFileCache {
   std::vector<ClipInfo> clips;
 
  private:
+  PreparationCache& cache_;
   double seconds_;
   ClipChoice clip_;
   std::map<std::string, ImportedScene> files_;
@@ -643,6 +613,9 @@ SceneDesc load_scene_document(std::shared_ptr<JsonDocument> document, const std:
                               const SceneLoadOptions& options) {
   // The importers check the files they open themselves (glTF buffers, OBJ materials) against this.
   const ScopedFileConfinement confinement(document->confined_folder());
+  // Without the caller's cache, one for this load: the animation's range and the objects import a file once.
+  PreparationCache this_load;
+  PreparationCache& cache = options.cache ? *options.cache : this_load;
   // camera.KEY overrides edit whichever camera is chosen, so they wait until it is.
   std::vector<std::string> overrides, camera_overrides;
   for (const std::string& assignment : all_overrides)
@@ -656,7 +629,7 @@ SceneDesc load_scene_document(std::shared_ptr<JsonDocument> document, const std:
   const Animation animation = read_animation(document);
   // Without a frame: the first of the range, which imported glTF animation may set.
   const double at_frame =
-      options.frame ? *options.frame : double(read_scene_animation(*document).first_frame);
+      options.frame ? *options.frame : double(read_scene_animation(*document, {}, &cache).first_frame);
   if (!animation.tracks.empty()) {
     apply_animation(*document, animation, at_frame);
     for (const std::string& assignment : overrides) apply_override(*document, assignment);
@@ -672,7 +645,7 @@ SceneDesc load_scene_document(std::shared_ptr<JsonDocument> document, const std:
   read_render_settings(root, scene.render);
 
   // Frame f is time f/fps, as Blender exports and imports glTF.
-  MeshFileCache files(animation.seconds(at_frame), animation.clip);
+  MeshFileCache files(cache, animation.seconds(at_frame), animation.clip);
   for (const ImportEntry& entry : read_import_entries(root)) {
     const fs::path file = document->resolve_file(entry.file, entry.where);
     const ImportedScene& imported = files.get(file, entry.where);
@@ -786,13 +759,15 @@ SceneDesc load_scene_document(std::shared_ptr<JsonDocument> document, const std:
 }
 
 std::optional<CameraDesc> fit_shot_camera(const JsonDocument& base, const std::vector<std::string>& overrides,
-                                          const std::vector<int>& frames) {
+                                          const std::vector<int>& frames, PreparationCache* cache) {
+  PreparationCache these_frames;  // without the caller's: the frames import each file once
   std::vector<FramingPoints> points;
   float aspect = 1.0f;
   float fov = 40.0f;
   for (const int frame : frames) {
     SceneLoadOptions options;
     options.frame = double(frame);
+    options.cache = cache ? cache : &these_frames;
     const SceneDesc scene = load_scene_document(std::make_shared<JsonDocument>(base), overrides, options);
     if (scene.camera_source != "automatic") return std::nullopt;
     add_framing_points(scene.objects, points);
@@ -830,7 +805,9 @@ SceneDesc load_demo_scene(const std::vector<std::string>& overrides) {
   return load_scene_document(demo_scene_document(), overrides);
 }
 
-Animation read_scene_animation(const JsonDocument& base, const std::vector<std::string>& overrides) {
+Animation read_scene_animation(const JsonDocument& base, const std::vector<std::string>& overrides,
+                               PreparationCache* cache) {
+  PreparationCache this_read;  // without the caller's
   const ScopedFileConfinement confinement(base.confined_folder());
   auto document = std::make_shared<JsonDocument>(base);
   std::vector<std::string> scene_overrides;
@@ -851,7 +828,7 @@ Animation read_scene_animation(const JsonDocument& base, const std::vector<std::
     std::error_code error;
     if (!is_gltf(file) || !fs::exists(file, error)) continue;  // the scene load reports it
     const std::shared_ptr<const ImportedScene> imported =
-        import_cache().get(file, document->locate(JsonPointer("/import")));
+        imported_file(cache ? *cache : this_read, file, document->locate(JsonPointer("/import")));
     if (!imported->animation || imported->animation->clips().empty()) continue;
     std::vector<SceneWarning> unused;
     const int clip = chosen_clip(*imported->animation, animation.clip, file.string(), unused);

@@ -4,6 +4,7 @@
 // The format is documented in docs/scene-format.md.
 #pragma once
 
+#include "core/preparation_cache.h"
 #include "scene/animation.h"
 #include "scene/scene_desc.h"
 
@@ -26,6 +27,11 @@ struct SceneLoadOptions {
   // The automatic camera of the whole shot (fit_shot_camera), used instead of
   // one fitted to this frame alone when the scene uses the automatic camera.
   std::optional<CameraDesc> shot_camera;
+  // Where imported glTF and mesh files are kept (kind "import", by the
+  // file's path, size and modification time, so a changed file is imported
+  // again): the renderer's cache, so each frame and each edit reuses them.
+  // Null: imported for this load alone.
+  PreparationCache* cache = nullptr;
 };
 
 // A document already parsed (tests, the preview server, each frame of a
@@ -46,7 +52,8 @@ std::shared_ptr<JsonDocument> demo_scene_document();
 // The animation of `document` with `overrides` applied (the document itself
 // is not changed). A scene that gives no `frames` but imports animated glTF
 // gets the frames its playing clips' keys span: round(t_min·fps) … round(t_max·fps).
-Animation read_scene_animation(const JsonDocument& document, const std::vector<std::string>& overrides = {});
+Animation read_scene_animation(const JsonDocument& document, const std::vector<std::string>& overrides = {},
+                               PreparationCache* cache = nullptr);
 
 // The JSON text of the built-in demo scene.
 const char* demo_scene_json();
@@ -72,7 +79,7 @@ CameraDesc frame_objects(const std::vector<ObjectDesc>& objects, float fov_degre
 // does not zoom as its objects move; absent when the scene's camera is not
 // the automatic one.
 std::optional<CameraDesc> fit_shot_camera(const JsonDocument& base, const std::vector<std::string>& overrides,
-                                          const std::vector<int>& frames);
+                                          const std::vector<int>& frames, PreparationCache* cache = nullptr);
 
 // The lights used when a scene has none, relative to `camera`: a warm key
 // light from the upper left of the view, a cool fill from the right and a

@@ -313,12 +313,14 @@ void mark_animated(std::vector<Json>& entries, const JsonDocument& document) {
 // Loads `document` once as `limner render` does (the scene, then every
 // style's look), so that a document that does not render is an error here
 // too; returns the style names in file order.
-std::vector<std::string> check_loads(const JsonDocument& document) {
+std::vector<std::string> check_loads(const JsonDocument& document, PreparationCache* cache) {
   const auto copy = std::make_shared<JsonDocument>(document);
-  const SceneDesc scene = load_scene_document(copy);
+  SceneLoadOptions options;
+  options.cache = cache;
+  const SceneDesc scene = load_scene_document(copy, {}, options);
   std::vector<std::string> names;
   for (const StyleDesc& style : scene.styles) {
-    create_look(style.look, style.params, LookContext{&scene}, style.params.location());
+    create_look(style.look, style.params, LookContext{&scene, cache}, style.params.location());
     names.push_back(style.name);
   }
   return names;
@@ -326,8 +328,8 @@ std::vector<std::string> check_loads(const JsonDocument& document) {
 
 }  // namespace
 
-Json build_parameter_schema(const std::shared_ptr<JsonDocument>& document) {
-  Walker walker(*document, check_loads(*document));
+Json build_parameter_schema(const std::shared_ptr<JsonDocument>& document, PreparationCache* cache) {
+  Walker walker(*document, check_loads(*document, cache));
   walker.walk(*find_parameter_table(""), JsonPointer(), &document->root());
   std::vector<Json>& entries = walker.entries();
   mark_kind_switches(entries, walker);

@@ -43,14 +43,16 @@
 #pragma once
 
 #include "core/json_document.h"
+#include "core/preparation_cache.h"
 
 #include <memory>
 
 namespace limner {
 
 // Throws limner::Error (BadInput) when `document` does not load; the
-// document is not changed.
-Json build_parameter_schema(const std::shared_ptr<JsonDocument>& document);
+// document is not changed. The check's imports and brushes are kept in
+// `cache` (the session's) when it is not null.
+Json build_parameter_schema(const std::shared_ptr<JsonDocument>& document, PreparationCache* cache = nullptr);
 
 // A copy of `document` in which every watercolor style without `layers` has
 // its two built-in layers written out (default_watercolor_layers_json()), so

@@ -269,6 +269,18 @@ void PreviewServer::add_routes() {
     send_json(response, 200, session_.describe());
   });
 
+  // What the session's preparation cache did, per kind, as `limner render --stats` prints it.
+  server.Get("/api/stats", [this](const httplib::Request&, httplib::Response& response) {
+    const PreparationCache& cache = session_.preparation_cache();
+    OrderedJson kinds = OrderedJson::array();
+    for (const PreparationKindStats& s : cache.stats())
+      kinds.push_back({{"kind", s.kind},     {"entries", s.entries}, {"bytes", s.bytes},
+                       {"hits", s.hits},     {"misses", s.misses},   {"builds", s.builds},
+                       {"build_seconds", s.build_seconds},           {"evictions", s.evictions}});
+    send_json(response, 200,
+              OrderedJson{{"preparation", kinds}, {"bytes", cache.bytes()}, {"budget_bytes", cache.budget_bytes()}});
+  });
+
   server.Post("/api/scene", [this, log](const httplib::Request& request, httplib::Response& response) {
     OrderedJson body;
     if (!parse_body(request, response, body) || unknown_keys(body, {"document"}, response)) return;

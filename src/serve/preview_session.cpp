@@ -156,6 +156,7 @@ struct PreviewSession::Snapshot {
   std::vector<PreviewLevel> levels;
   // Prepared for the first preview level: what the page is told, and its first image.
   std::unique_ptr<RenderScene> render_scene;
+  PreparationCache* cache = nullptr;  // the session's
   uint32_t sample_frame = 0;
   std::map<std::string, AovChannel> aovs;
   size_t layer_views = 0;
@@ -170,6 +171,7 @@ struct PreviewSession::Snapshot {
   // one after the other). Levels that come to the same subdivision share one scene.
   RenderSceneOptions options_for(size_t level) const {
     RenderSceneOptions options;
+    options.cache = cache;
     if (level == 0 && levels.size() > 1) {
       options.dicing_width = levels[0].width;
       options.dicing_height = levels[0].height;
@@ -206,7 +208,7 @@ PreviewSession::PreviewSession(PreviewSource source, PreviewSessionOptions optio
   }
   // A scene that is wrong is reported against its own file's lines, not
   // against the server's rewrite of it (loading twice costs little: what is
-  // prepared is cached).
+  // prepared is kept in the session's cache).
   if (!source.file_text.empty()) load_snapshot(source.file_text, label_, false);
   snapshot_ = make_snapshot(source.document_text, label_, 1);
   generation_ = 1;
@@ -222,11 +224,17 @@ std::shared_ptr<PreviewSession::Snapshot> PreviewSession::load_snapshot(const st
   if (printed) snapshot->base->omit_lines_from_locations();
   snapshot->base->confine_files_to(read_root_);
   // Exactly what `limner render` does for a still: the animation's first frame.
-  const Animation animation = read_scene_animation(*snapshot->base);
-  snapshot->scene = std::make_unique<SceneDesc>(
-      load_scene_document(std::make_shared<JsonDocument>(*snapshot->base), {}, double(animation.first_frame)));
+  const Animation animation = read_scene_animation(*snapshot->base, {}, &preparation_);
+  SceneLoadOptions load;
+  load.frame = double(animation.first_frame);
+  load.cache = &preparation_;
+  snapshot->scene =
+      std::make_unique<SceneDesc>(load_scene_document(std::make_shared<JsonDocument>(*snapshot->base), {}, load));
   const RenderSettings& settings = snapshot->scene->render;
   snapshot->levels = preview_levels(settings.width, settings.height, settings.spp, options_.max_preview_size);
+  // Each edit is a render of the session's cache: what it does not use may go beyond the budget.
+  snapshot->cache = &preparation_;
+  preparation_.begin_render();
   snapshot->render_scene = std::make_unique<RenderScene>(*snapshot->scene, snapshot->options_for(0));
   snapshot->sample_frame = animation.sample_frame(animation.first_frame);
   return snapshot;
@@ -323,7 +331,7 @@ OrderedJson PreviewSession::describe_snapshot(const Snapshot& snapshot, OrderedJ
     levels.push_back({{"width", level.width}, {"height", level.height}, {"spp", level.spp}});
   result["levels"] = levels;
   result["views"] = std::move(views);
-  result["schema"] = OrderedJson::parse(build_parameter_schema(snapshot.base).dump());
+  result["schema"] = OrderedJson::parse(build_parameter_schema(snapshot.base, &preparation_).dump());
 
   PaintLibrary library;
   if (scene.paints) library.add_scene_paints(*scene.paints);

@@ -2,14 +2,16 @@
 // accepted edit, progressive preview renders that a newer edit cancels, and
 // Save. An edit reloads the scene exactly as `limner render` loads a file, so
 // every check (unknown keys, ranges) applies; view-independent preparation is
-// reused through the process-wide caches (subdivided meshes, watercolor
-// surfaces and LIC textures, brushes), which are keyed by content, so only an
-// edit of a geometry parameter prepares again. The first (smallest) preview
+// reused through the session's PreparationCache (subdivided meshes, BVHs,
+// watercolor surfaces and LIC textures, media noise, brushes), keyed by
+// content and by the parameters declared prepared(), so only an edit of such
+// a parameter prepares again. The first (smallest) preview
 // level is subdivided for its own size (render.dicing_rate), so such an edit
 // shows its first image soon; the others as `limner render` subdivides.
 #pragma once
 
 #include "core/json_document.h"
+#include "core/preparation_cache.h"
 #include "serve/preview_levels.h"
 
 #include <atomic>
@@ -100,6 +102,9 @@ class PreviewSession {
 
   const std::filesystem::path& folder() const { return folder_; }
 
+  // What the session has prepared, kept between edits (its statistics: GET /api/stats).
+  PreparationCache& preparation_cache() const { return preparation_; }
+
   // Shutting down: every render running or asked for from now on stops as stale.
   void stop_renders() { stopped_ = true; }
 
@@ -121,6 +126,7 @@ class PreviewSession {
   std::filesystem::path read_root_;  // files the scene names must be inside it
   std::string save_name_;
   PreviewSessionOptions options_;
+  mutable PreparationCache preparation_;  // thread-safe; filled by const loads
 
   mutable std::mutex state_mutex_;  // guards snapshot_ and cache_
   std::shared_ptr<const Snapshot> snapshot_;

@@ -75,42 +75,33 @@ BrushImage load_brush_image(const std::filesystem::path& file, const SourceLocat
 }
 
 std::shared_ptr<const BrushImage> find_brush(const std::string& reference, const std::filesystem::path& directory,
-                                             const SourceLocation& where) {
-  struct Cached {
-    std::shared_ptr<const BrushImage> brush;
-    std::uintmax_t size = 0;
-    std::filesystem::file_time_type modified{};
-  };
-  static std::mutex mutex;
-  static std::map<std::string, Cached> cache;
-
+                                             const SourceLocation& where, PreparationCache* cache) {
   if (reference.empty()) throw_input_error(where, "a brush must be \"builtin:NAME\" or an image file path, got \"\"");
-  if (reference.rfind(kBuiltinPrefix, 0) == 0) {
-    const std::lock_guard<std::mutex> lock(mutex);
-    Cached& entry = cache[reference];
-    if (!entry.brush)
-      entry.brush = std::make_shared<const BrushImage>(
-          make_builtin_brush(reference.substr(std::char_traits<char>::length(kBuiltinPrefix)), where));
-    return entry.brush;
-  }
+  const bool builtin = reference.rfind(kBuiltinPrefix, 0) == 0;
   std::filesystem::path file = reference;
   if (file.is_relative() && !directory.empty()) file = directory / file;
-  std::error_code error;
-  const std::uintmax_t size = std::filesystem::file_size(file, error);
-  const std::filesystem::file_time_type modified =
-      error ? std::filesystem::file_time_type{} : std::filesystem::last_write_time(file, error);
-  const std::string key = file.lexically_normal().string();
-  {
-    const std::lock_guard<std::mutex> lock(mutex);
-    const auto found = cache.find(key);
-    if (!error && found != cache.end() && found->second.size == size && found->second.modified == modified)
-      return found->second.brush;
+  auto make = [&] {
+    return std::make_shared<const BrushImage>(
+        builtin ? make_builtin_brush(reference.substr(std::char_traits<char>::length(kBuiltinPrefix)), where)
+                : load_brush_image(file, where));
+  };
+  if (!cache) return make();
+  ContentHasher key;
+  if (builtin) {
+    key.add(std::string_view(reference));
+  } else {
+    std::error_code error;
+    const std::uintmax_t size = std::filesystem::file_size(file, error);
+    const auto modified = error ? std::filesystem::file_time_type{} : std::filesystem::last_write_time(file, error);
+    if (error) return make();  // reports what is wrong with it
+    key.add(std::string_view(file.lexically_normal().string())).add(uint64_t(size));
+    key.add(uint64_t(modified.time_since_epoch().count()));
   }
-  // Read outside the lock: a large image should not stall other looks' brushes.
-  auto brush = std::make_shared<const BrushImage>(load_brush_image(file, where));
-  const std::lock_guard<std::mutex> lock(mutex);
-  cache[key] = Cached{brush, size, modified};
-  return brush;
+  return cache->get<BrushImage>("brush", key.key(), [&] {
+    std::shared_ptr<const BrushImage> brush = make();
+    const size_t bytes = size_t(brush->width()) * size_t(brush->height()) * sizeof(float);
+    return Prepared<BrushImage>{std::move(brush), bytes};
+  });
 }
 
 }  // namespace limner

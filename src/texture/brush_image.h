@@ -7,6 +7,7 @@
 #pragma once
 
 #include "core/error.h"
+#include "core/preparation_cache.h"
 
 #include <cmath>
 #include <filesystem>
@@ -70,10 +71,11 @@ BrushImage load_brush_image(const std::filesystem::path& file, const SourceLocat
 
 // A brush by reference: "builtin:NAME" (texture/builtin_brushes.h) or a file
 // path, relative ones resolved against `directory` (the scene file's folder).
-// Each brush is made or read once per process and shared; a file is read
-// again if its size or modification time changed. Thread-safe.
+// Kept in `cache` (kind "brush": a built-in by name, a file by its path,
+// size and modification time, so a changed file is read again) when it is
+// not null; made or read now otherwise. Thread-safe.
 // Errors (unknown built-in, missing or unreadable file) are BadInput at `where`.
 std::shared_ptr<const BrushImage> find_brush(const std::string& reference, const std::filesystem::path& directory,
-                                             const SourceLocation& where);
+                                             const SourceLocation& where, PreparationCache* cache = nullptr);
 
 }  // namespace limner

@@ -158,9 +158,16 @@ TEST_F(Sequence, StatsShowTheMeshPreparedOnce) {
   const CommandResult result = run_limner("render " + scene() + " --frames 1-4 --stats --progress none -o " + at("s.#.png"));
   ASSERT_EQ(result.exit_code, 0) << result.output;
   EXPECT_NE(result.output.find("4 frames rendered, 0 skipped"), std::string::npos) << result.output;
-  EXPECT_NE(result.output.find("mesh builtin:cube (cube), subdivision level 1: subdivided 1 time, in 4 of 4 frames"),
-            std::string::npos)
+  EXPECT_NE(result.output.find("mesh builtin:cube (cube), subdivision level 1: in 4 of 4 frames"), std::string::npos)
       << result.output;
+  // One cache for the sequence: the cube is subdivided and its BVH built for frame 1, found for frames 2–4.
+  for (const char* kind : {"subdivision", "bvh"}) {
+    const size_t line = result.output.find(std::string("prepared ") + kind + ": 1 entry (");
+    ASSERT_NE(line, std::string::npos) << kind << "\n" << result.output;
+    const std::string text = result.output.substr(line, result.output.find('\n', line) - line);
+    EXPECT_NE(text.find("), 3 hits, 1 miss, 1 build ("), std::string::npos) << text;
+  }
+  EXPECT_NE(result.output.find("preparation cache: "), std::string::npos) << result.output;
   for (const char* part : {"load ", "prepare ", "render ", "write "})
     EXPECT_NE(result.output.find(part), std::string::npos) << part << "\n" << result.output;
 }

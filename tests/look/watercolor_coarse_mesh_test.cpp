@@ -84,12 +84,10 @@ TEST(WatercolorCoarseMesh, TwelveTriangleCubeGetsTheExactTexture) {
 }
 
 TEST(WatercolorCoarseMesh, PatchesGiveTheSameImageForAnyThreadCount) {
-  // The patches are filled by whichever thread meets a triangle first; the
-  // surface cache would keep them from one render to the next, so it is
-  // cleared and every render fills its own.
+  // The patches are filled by whichever thread meets a triangle first; each
+  // RenderScene here has a cache of its own, so every render fills its own.
   std::vector<std::vector<float>> textures;
   for (int threads : {1, 2, 3}) {
-    clear_surface_cache();
     const ImageBuffer image = texture_aov("builtin:cube", 0, "fast", threads);
     const int channel = image.channel_index("layer0.texture");
     std::vector<float>& values = textures.emplace_back();

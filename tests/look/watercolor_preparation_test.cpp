@@ -1,16 +1,16 @@
 // The per-mesh preparation of the watercolor look: vertex-for-vertex
 // agreement with the mesh the renderer traces, a consistent orientation,
-// and the process-wide cache (prepared once, reused by re-renders and by
-// other looks, never stale).
+// and the render's cache (prepared once, reused by re-renders and by other
+// looks, prepared again only when a parameter declared prepared() changes).
 #include "geometry/curvature.h"
 #include "geometry/loop_subdivision.h"
 #include "look/surface_preparation.h"
 #include "look/watercolor_look.h"
-#include "render/render_mesh_cache.h"
 #include "render/render_scene.h"
 #include "render/renderer.h"
 #include "scene/builtin_meshes.h"
 #include "support/test_scene.h"
+#include "support/preparation_stats.h"
 
 #include <gtest/gtest.h>
 
@@ -22,6 +22,10 @@ namespace limner {
 namespace {
 
 using testing::scene_from_json;
+
+PreparationKindStats stats_of(const PreparationCache& cache, const std::string& kind) {
+  return testing::kind_stats(cache, kind);
+}
 
 TEST(WatercolorPreparation, SurfaceIsVertexForVertexTheTracedSubdividedMesh) {
   const auto teapot = builtin_mesh("teapot", {});
@@ -39,8 +43,6 @@ TEST(WatercolorPreparation, SurfaceIsVertexForVertexTheTracedSubdividedMesh) {
 // the very mesh the renderer traces, and its curvature, made from the
 // refinement that made that mesh, is subdivide_with_curvature's.
 TEST(WatercolorPreparation, TheLookPaintsTheMeshTheRendererTraces) {
-  clear_surface_cache();
-  clear_render_mesh_cache();
   const SceneDesc scene = scene_from_json(R"({"render": {"width": 8, "height": 8},
     "objects": [{"mesh": "builtin:teapot", "subdivision": 1, "style": "w"}],
     "styles": {"w": {"look": "watercolor"}}})");
@@ -56,8 +58,10 @@ TEST(WatercolorPreparation, TheLookPaintsTheMeshTheRendererTraces) {
   EXPECT_TRUE(surface->curvature().k1 == direct.curvature.k1);
   EXPECT_TRUE(surface->curvature().k2 == direct.curvature.k2);
   EXPECT_TRUE(surface->curvature().d1 == direct.curvature.d1);
-  EXPECT_EQ(render_mesh_cache_stats().size(), 1u);
-  EXPECT_EQ(render_mesh_cache_stats()[0].subdivisions, 1u);
+  const std::vector<PreparationKindStats> stats = render_scene.cache().stats();
+  ASSERT_FALSE(stats.empty());
+  EXPECT_EQ(stats[0].kind, "subdivision");
+  EXPECT_EQ(stats[0].builds, 1u);
 }
 
 TEST(WatercolorPreparation, DirectionsAreOrientedUnitTangentsAndPerpendicular) {
@@ -81,50 +85,6 @@ TEST(WatercolorPreparation, DirectionsAreOrientedUnitTangentsAndPerpendicular) {
   EXPECT_EQ(flipped, 0);
 }
 
-TEST(WatercolorPreparation, CacheIsKeyedByContentLevelAndOptions) {
-  clear_surface_cache();
-  const auto cube = builtin_mesh("cube", {});
-  const auto first = prepare_surface(*cube, 1, OrientationOptions{});
-  const auto again = prepare_surface(*cube, 1, OrientationOptions{});
-  EXPECT_EQ(first, again);
-  // A copy at another address is the same mesh.
-  const TriangleMesh copy = *cube;
-  EXPECT_EQ(prepare_surface(copy, 1, OrientationOptions{}), first);
-  // Level, options and content each make a new surface.
-  EXPECT_NE(prepare_surface(*cube, 2, OrientationOptions{}), first);
-  OrientationOptions other;
-  other.seed = 99;
-  EXPECT_NE(prepare_surface(*cube, 1, other), first);
-  TriangleMesh changed = *cube;
-  changed.positions[0].y() += 0.01f;
-  EXPECT_NE(prepare_surface(changed, 1, OrientationOptions{}), first);
-  const SurfaceCacheStats stats = surface_cache_stats();
-  EXPECT_EQ(stats.surface_hits, 2u);
-  EXPECT_EQ(stats.surface_misses, 4u);
-}
-
-TEST(WatercolorPreparation, CacheKeepsSurfacesInUseAndTheMostRecentOthers) {
-  clear_surface_cache();
-  const auto cube = builtin_mesh("cube", {});
-  auto options_with_seed = [](uint64_t seed) {
-    OrientationOptions options;
-    options.seed = seed;
-    return options;
-  };
-  const std::shared_ptr<const PreparedSurface> held = prepare_surface(*cube, 0, options_with_seed(1));
-  // Asked for once and let go: the cache alone holds it.
-  const std::weak_ptr<const PreparedSurface> first_unheld = prepare_surface(*cube, 0, options_with_seed(2));
-  for (uint64_t seed = 3; seed < 3 + kSurfaceCacheCapacity + 4; ++seed) prepare_surface(*cube, 0, options_with_seed(seed));
-  // The held one and the capacity's worth of the latest unheld ones.
-  EXPECT_EQ(surface_cache_stats().surfaces, kSurfaceCacheCapacity + 1);
-  EXPECT_EQ(prepare_surface(*cube, 0, options_with_seed(1)), held);
-  // The oldest unheld one was dropped: gone entirely, and made anew when asked for.
-  EXPECT_TRUE(first_unheld.expired());
-  const uint64_t misses = surface_cache_stats().surface_misses;
-  prepare_surface(*cube, 0, options_with_seed(2));
-  EXPECT_EQ(surface_cache_stats().surface_misses, misses + 1);
-}
-
 const char* kTwoStyles = R"({
   "render": {"width": 16, "height": 16, "spp": 1},
   "objects": [{"mesh": "builtin:teapot", "style": "a", "subdivision": 1},
@@ -135,25 +95,46 @@ const char* kTwoStyles = R"({
 })";
 
 TEST(WatercolorPreparation, ReRendersAndOtherStylesReuseSurfacesAndTextures) {
-  clear_surface_cache();
+  PreparationCache cache;
+  RenderSceneOptions options;
+  options.cache = &cache;
   const SceneDesc scene = scene_from_json(kTwoStyles);
-  const RenderScene first(scene);
-  const SurfaceCacheStats after_first = surface_cache_stats();
-  EXPECT_EQ(after_first.surface_misses, 1u);  // two objects, one mesh
-  // Same noise, gain and LIC in both styles (strength and paint differ): one texture.
-  EXPECT_EQ(after_first.textures_built, 1u);
+  const RenderScene first(scene, options);
+  EXPECT_EQ(stats_of(cache, "surface").builds, 1u);  // two objects, one mesh
+  // Same noise, gain and LIC in both styles (strength and paint differ): one set of textures.
+  EXPECT_EQ(stats_of(cache, "lic textures").builds, 1u);
   const auto* a = dynamic_cast<const WatercolorLook*>(first.objects()[0].look);
   const auto* b = dynamic_cast<const WatercolorLook*>(first.objects()[1].look);
   ASSERT_TRUE(a && b);
   EXPECT_EQ(a->surface(0), b->surface(1));
 
   // The scene loaded again (a new document, new RenderScene): nothing is prepared twice.
+  cache.begin_render();
   const SceneDesc reloaded = scene_from_json(kTwoStyles, {"render.width=32"});
-  const RenderScene second(reloaded);
-  const SurfaceCacheStats after_second = surface_cache_stats();
-  EXPECT_EQ(after_second.surface_misses, 1u);
-  EXPECT_EQ(after_second.textures_built, 1u);
+  const RenderScene second(reloaded, options);
+  EXPECT_EQ(stats_of(cache, "surface").builds, 1u);
+  EXPECT_EQ(stats_of(cache, "lic textures").builds, 1u);
   EXPECT_EQ(dynamic_cast<const WatercolorLook*>(second.objects()[0].look)->surface(0), a->surface(0));
+}
+
+// The keys read the tables: an orientation key (declared prepared()) makes a
+// new surface, a texture key a new texture, a colour nothing.
+TEST(WatercolorPreparation, APreparedParameterPreparesAgainAndAColourDoesNot) {
+  PreparationCache cache;
+  auto builds_after = [&](const std::vector<std::string>& overrides) {
+    cache.begin_render();
+    const SceneDesc scene = scene_from_json(kTwoStyles, overrides);
+    RenderSceneOptions options;
+    options.cache = &cache;
+    const RenderScene render_scene(scene, options);
+    return std::make_pair(stats_of(cache, "surface").builds, stats_of(cache, "lic textures").builds);
+  };
+  using Builds = std::pair<uint64_t, uint64_t>;
+  EXPECT_EQ(builds_after({}), Builds(1, 1));
+  EXPECT_EQ(builds_after({"styles.a.layers.0.paint=\"cerulean_blue\""}), Builds(1, 1));
+  EXPECT_EQ(builds_after({"styles.a.orientation={\"seeds\": 8}"}), Builds(1, 1));  // the default, written out
+  EXPECT_EQ(builds_after({"styles.a.orientation={\"seeds\": 9}"}), Builds(2, 2));
+  EXPECT_EQ(builds_after({"styles.a.layers.0.texture.length=0.4"}), Builds(2, 3));
 }
 
 TEST(WatercolorPreparation, FastTextureMatchesExactLicAtTheVertices) {
@@ -184,15 +165,13 @@ TEST(WatercolorPreparation, PreparationIsIndependentOfTheThreadCount) {
   options.aovs = {"layer0.texture", "dir1", "k1"};
   std::vector<ImageBuffer> images;
   for (int threads : {1, 4}) {
-    clear_surface_cache();
-    clear_render_mesh_cache();
     tbb::task_arena arena(threads);
     arena.execute([&] {
-      const RenderScene render_scene(scene);
+      const RenderScene render_scene(scene);  // its own cache: prepared from scratch
+      EXPECT_EQ(stats_of(render_scene.cache(), "surface").builds, 1u);
       images.push_back(render_image(render_scene, options));
     });
   }
-  EXPECT_EQ(surface_cache_stats().surface_misses, 1u);  // the second run really prepared again
   ASSERT_EQ(images[0].data().size(), images[1].data().size());
   EXPECT_TRUE(images[0].data() == images[1].data());
 }

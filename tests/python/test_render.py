@@ -106,3 +106,28 @@ def test_repr_png_is_the_png():
     image = limner.Scene(SPHERE_SCENE).render()
     assert image._repr_png_() == image.png()
     assert image._repr_png_()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def _kinds(scene):
+    return {kind["kind"]: kind for kind in scene.cache_stats()}
+
+
+def test_a_scene_keeps_its_preparation_and_another_shares_none(sphere_file):
+    scene = limner.Scene(sphere_file)
+    first = scene.render()
+    built = _kinds(scene)
+    assert built["subdivision"]["builds"] >= 1 and built["bvh"]["builds"] >= 1
+    for key in ("entries", "bytes", "hits", "misses", "builds", "build_seconds", "evictions"):
+        assert key in built["bvh"]
+    # A colour is not prepared: the second render finds everything.
+    scene["render.paper"] = "#ffeedd"
+    scene.render()
+    again = _kinds(scene)
+    for kind in ("subdivision", "bvh"):
+        assert again[kind]["builds"] == built[kind]["builds"], kind
+        assert again[kind]["hits"] > built[kind]["hits"], kind
+    # Another Scene of the same file has a cache of its own.
+    other = limner.Scene(sphere_file)
+    other.render()
+    assert _kinds(other)["bvh"]["hits"] < again["bvh"]["hits"]
+    assert np.array_equal(other.render()["rgba"], first["rgba"])

@@ -1,7 +1,5 @@
 // The render options the preview server relies on: another size and sample
-// count than the scene's, cancelling between tiles, a paint layer alone, and
-// the Embree BVH cache that lets a re-render skip building the BVH again.
-#include "render/embree_mesh_cache.h"
+// count than the scene's, cancelling between tiles, a paint layer alone.
 #include "render/render_scene.h"
 #include "render/renderer.h"
 #include "scene/builtin_meshes.h"
@@ -105,32 +103,6 @@ TEST(PreviewRenderOptions, ALayerAloneIsThatLayerOverThePaper) {
   EXPECT_NEAR(centre[3], 1.0f, 1e-6f);
   // The looks name their layers for the page.
   EXPECT_EQ(render_scene.looks().front()->layer_names().size(), 2u);
-}
-
-TEST(EmbreeMeshCache, AMeshIsBuiltOnceAndDroppedWhenNobodyHoldsIt) {
-  clear_embree_mesh_cache();
-  const std::shared_ptr<const TriangleMesh> sphere = builtin_mesh("sphere", SourceLocation{});
-  const auto first = cached_embree_mesh(sphere);
-  const auto again = cached_embree_mesh(sphere);
-  EXPECT_EQ(first.get(), again.get());
-  EXPECT_EQ(embree_mesh_cache_stats().builds, 1u);
-  EXPECT_EQ(embree_mesh_cache_stats().reuses, 1u);
-  // Two scenes of the same meshes share their BVHs.
-  const SceneDesc scene = testing::scene_from_json(kScene);
-  const uint64_t builds = embree_mesh_cache_stats().builds;
-  { const RenderScene one(scene); }
-  { const RenderScene two(scene); }
-  EXPECT_LE(embree_mesh_cache_stats().builds, builds + 1);
-  // A mesh only the cache holds is dropped when the next one is built.
-  {
-    auto temporary = std::make_shared<TriangleMesh>(*sphere);
-    cached_embree_mesh(temporary);
-  }
-  const size_t held = embree_mesh_cache_stats().meshes;
-  cached_embree_mesh(builtin_mesh("torus", SourceLocation{}));
-  EXPECT_EQ(embree_mesh_cache_stats().meshes, held);  // one dropped, one added
-  clear_embree_mesh_cache();
-  EXPECT_EQ(embree_mesh_cache_stats().meshes, 0u);
 }
 
 }  // namespace

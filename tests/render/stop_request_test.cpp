@@ -5,9 +5,7 @@
 #include "core/stop_request.h"
 #include "geometry/loop_subdivision.h"
 #include "look/surface_preparation.h"
-#include "render/embree_mesh_cache.h"
 #include "render/embree_scene.h"
-#include "render/render_mesh_cache.h"
 #include "render/renderer.h"
 #include "render/scene_lines.h"
 #include "scene/builtin_meshes.h"
@@ -31,9 +29,6 @@ class StopRequest : public ::testing::Test {
  protected:
   void SetUp() override {
     clear_stop_request();
-    clear_surface_cache();
-    clear_render_mesh_cache();
-    clear_embree_mesh_cache();
   }
   void TearDown() override { clear_stop_request(); }
 };

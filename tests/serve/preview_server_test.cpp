@@ -808,38 +808,66 @@ TEST(PreviewSession, ANewerRequestCancelsAnOlderRender) {
   fs::remove_all(folder);
 }
 
+// Counts of the session's cache, kind by kind: builds of "surface" and "lic textures".
+struct PreparedCounts {
+  uint64_t surfaces = 0, surface_hits = 0, textures = 0, subdivisions = 0;
+};
+
+PreparedCounts prepared_counts(const PreviewSession& session) {
+  PreparedCounts counts;
+  for (const PreparationKindStats& s : session.preparation_cache().stats()) {
+    if (s.kind == "surface") counts.surfaces = s.builds, counts.surface_hits = s.hits;
+    if (s.kind == "lic textures") counts.textures = s.builds;
+    if (s.kind == "subdivision") counts.subdivisions = s.builds;
+  }
+  return counts;
+}
+
 TEST(PreviewSession, PreparationIsReusedUnlessGeometryChanges) {
   const fs::path folder = make_scratch_folder("reuse");
-  clear_surface_cache();  // other tests in this process may have prepared these surfaces already
   OrderedJson scene = small_demo();
   std::ofstream(folder / "scene.json") << scene.dump();
   PreviewSession session(preview_source_for_file(folder / "scene.json"));
-  const SurfaceCacheStats first = surface_cache_stats();
-  // Colours, lights, camera and layer weights: the prepared surface and textures are reused.
+  const PreparedCounts first = prepared_counts(session);
+  EXPECT_GT(first.surfaces, 0u);
+  // Colours, lights, camera and layer weights (keys not declared prepared()): nothing is prepared again.
   scene["styles"]["watercolor"]["layers"][0]["paint"] = "hansa_yellow";
   scene["styles"]["watercolor"]["layers"][1]["k_ambient"] = 0.9;
   scene["lights"][0]["intensity"] = 0.8;
   scene["camera"]["position"] = OrderedJson::parse("[3, 2, 3]");
   session.update(scene);
-  const SurfaceCacheStats after_look = surface_cache_stats();
-  EXPECT_EQ(after_look.surface_misses, first.surface_misses);
-  EXPECT_EQ(after_look.textures_built, first.textures_built);
+  const PreparedCounts after_look = prepared_counts(session);
+  EXPECT_EQ(after_look.surfaces, first.surfaces);
+  EXPECT_EQ(after_look.textures, first.textures);
+  EXPECT_EQ(after_look.subdivisions, first.subdivisions);
   EXPECT_GT(after_look.surface_hits, first.surface_hits);
   // A texture field parameter builds that layer's texture again, on the same surface.
   scene["styles"]["watercolor"]["layers"][0]["texture"]["length"] = 0.4;
   session.update(scene);
-  const SurfaceCacheStats after_texture = surface_cache_stats();
-  EXPECT_EQ(after_texture.surface_misses, first.surface_misses);
-  EXPECT_GT(after_texture.textures_built, after_look.textures_built);
+  const PreparedCounts after_texture = prepared_counts(session);
+  EXPECT_EQ(after_texture.surfaces, first.surfaces);
+  EXPECT_GT(after_texture.textures, after_look.textures);
   // Subdivision is geometry: the surface is prepared anew, for the first
   // preview level as that small image needs it (render.dicing_rate: 24x18
   // pixels show no more than level 1, prepared already), and at level 2 for
   // the full level, the scene's own size, when it is asked for.
   scene["objects"][0]["subdivision"] = 2;
   const OrderedJson described = session.update(scene);
-  EXPECT_EQ(surface_cache_stats().surface_misses, after_texture.surface_misses);
+  EXPECT_EQ(prepared_counts(session).surfaces, after_texture.surfaces);
   session.render(session.generation(), int(described["levels"].size()) - 1, "color");
-  EXPECT_GT(surface_cache_stats().surface_misses, after_texture.surface_misses);
+  EXPECT_GT(prepared_counts(session).surfaces, after_texture.surfaces);
+  fs::remove_all(folder);
+}
+
+// Two sessions of the same scene share nothing: each prepares its own.
+TEST(PreviewSession, TwoSessionsPrepareEachTheirOwn) {
+  const fs::path folder = make_scratch_folder("two");
+  std::ofstream(folder / "scene.json") << small_demo().dump();
+  PreviewSession one(preview_source_for_file(folder / "scene.json"));
+  PreviewSession two(preview_source_for_file(folder / "scene.json"));
+  EXPECT_NE(&one.preparation_cache(), &two.preparation_cache());
+  EXPECT_EQ(prepared_counts(two).surfaces, prepared_counts(one).surfaces);
+  EXPECT_GT(prepared_counts(two).surfaces, 0u);
   fs::remove_all(folder);
 }
 

@@ -154,13 +154,25 @@ TEST(BrushImage, ReadsGrayscaleRgbAndRgbaFiles) {
 TEST(BrushImage, FindBrushResolvesRelativePathsAndCaches) {
   const fs::path folder = temporary_folder("find");
   write_png(folder / "dab.png", 3, 3, 1, {0, 0, 0, 0, 200, 0, 0, 0, 0});
-  const auto first = find_brush("dab.png", folder, {});
-  const auto second = find_brush("dab.png", folder, {});
+  PreparationCache cache;
+  const auto first = find_brush("dab.png", folder, {}, &cache);
+  const auto second = find_brush("dab.png", folder, {}, &cache);
   EXPECT_EQ(first.get(), second.get());
   EXPECT_NEAR(first->at(1, 1), 200.0f / 255.0f, 1e-6f);
-  const auto builtin = find_brush("builtin:round", {}, {});
-  EXPECT_EQ(builtin.get(), find_brush("builtin:round", folder, {}).get());
+  const auto builtin = find_brush("builtin:round", {}, {}, &cache);
+  EXPECT_EQ(builtin.get(), find_brush("builtin:round", folder, {}, &cache).get());
   EXPECT_EQ(builtin->name(), "builtin:round");
+  // Without a cache, or with another, it is read again.
+  EXPECT_NE(find_brush("dab.png", folder, {}).get(), first.get());
+  PreparationCache other;
+  EXPECT_NE(find_brush("dab.png", folder, {}, &other).get(), first.get());
+  // A changed file (another size) is read again.
+  std::vector<unsigned char> bigger(25, 0);
+  bigger[12] = 100;
+  write_png(folder / "dab.png", 5, 5, 1, bigger);
+  const auto changed = find_brush("dab.png", folder, {}, &cache);
+  EXPECT_EQ(changed->width(), 5);
+  EXPECT_NEAR(changed->at(2, 2), 100.0f / 255.0f, 1e-6f);
   fs::remove_all(folder);
 }
 
